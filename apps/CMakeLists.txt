@@ -3,6 +3,18 @@ add_library(mppi_csim csim_controller.cpp csim_accuracy.cpp)
 target_include_directories(mppi_csim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mppi_csim PUBLIC mppi_golden mppi_vectors mppi_hls)
 
+# The MPPI testbench: uvm_lite's roles around the accelerator plugin (verilator/accel_model.hpp),
+# checked against the C simulation and golden.
+add_library(mppi_testbench
+  testbench/accel_transaction.cpp
+  testbench/golden_check.cpp
+  testbench/mppi_coverage.cpp
+  testbench/accel_environment.cpp
+  testbench/regression.cpp
+)
+target_include_directories(mppi_testbench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/testbench)
+target_link_libraries(mppi_testbench PUBLIC mppi_csim mppi_uvm_lite mppi_accel_loader OpenMP::OpenMP_CXX Threads::Threads)
+
 # The `mppi` command-line program: one executable, one file per subcommand.
 add_executable(mppi
   main.cpp
@@ -16,5 +28,6 @@ add_executable(mppi
   cmd_precision.cpp
   cmd_csim_check.cpp
   cmd_rtl_gen.cpp
+  cmd_regress.cpp
 )
-target_link_libraries(mppi PRIVATE mppi_golden mppi_vectors mppi_csim mppi_rtl_gen CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(mppi PRIVATE mppi_testbench mppi_golden mppi_vectors mppi_csim mppi_rtl_gen CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "noise_datapath.hpp"
 #include "rollout_datapath.hpp"
@@ -43,6 +44,8 @@ struct KernelResult {
   std::vector<T> u_next;
   T u0[2];
   T j_min, weight_sum, health;
+  int k_min = 0;        // the first trajectory with cost j_min
+  int exp_clamped = 0;  // trajectories whose weight exponent hit exp_clamp
 };
 
 // The kernel, once, over the number type T and the PRNG word type W.
@@ -97,7 +100,16 @@ KernelResult<T> run(const KernelParams& kp, const KernelInput& in) {
   // Stage 4: running minimum, then per-lane weight and weighted-noise sums, then the lanes'
   // sums added together (exact: see update_datapath.hpp).
   T j_min = cost[0];
-  for (int k = 1; k < K; ++k) j_min = min(j_min, cost[static_cast<std::size_t>(k)]);
+  int k_min = 0;
+  for (int k = 1; k < K; ++k) {
+    if (lt(cost[static_cast<std::size_t>(k)], j_min)) k_min = k;
+    j_min = min(j_min, cost[static_cast<std::size_t>(k)]);
+  }
+  // Observed for coverage only: (J - Jmin) / lambda at or beyond the clamp, as trajectory_weight
+  // computes it.
+  int exp_clamped = 0;
+  const T clamp_cost = num<T>(kp.exp_clamp * kp.lambda, f.cost);
+  for (int k = 0; k < K; ++k) exp_clamped += le(clamp_cost, sub(cost[static_cast<std::size_t>(k)], j_min, f.cost));
   std::vector<T> lane_sum(static_cast<std::size_t>(P), num<T>(0.0, f.weight_sum));
   std::vector<T> lane_acc(static_cast<std::size_t>(P) * 2 * N, num<T>(0.0, f.update));
   for (int k = 0; k < K; ++k) {
@@ -141,6 +153,8 @@ KernelResult<T> run(const KernelParams& kp, const KernelInput& in) {
   r.u_next.push_back(u_new[2 * N - 2]);
   r.u_next.push_back(u_new[2 * N - 1]);
   r.j_min = j_min;
+  r.k_min = k_min;
+  r.exp_clamped = exp_clamped;
   r.weight_sum = weight_sum;
   const double inv_k = 1.0 / K;
   r.health = mul(weight_sum, num<T>(inv_k, constant_format(inv_k, 24)), health_format(f));
@@ -182,6 +196,28 @@ void KernelParams::validate() const {
   if (!(steer_max > 0 && steer_max < 1.5)) fail("steer_max", "must be in (0, 1.5)");
   if (!(accel_max > 0)) fail("accel_max", "must be positive");
   if (smoothing_window < 1) fail("smoothing_window", "must be at least 1");
+  if (!(std::isfinite(exp_clamp) && exp_clamp > 0)) fail("exp_clamp", "must be positive and finite");
+  for (double s : sigma)
+    if (!(std::isfinite(s) && s >= 0)) fail("sigma", "standard deviations must be finite and non-negative");
+  for (const auto* weights : {&Q, &Qf})
+    for (double q : *weights)
+      if (!(std::isfinite(q) && q >= 0)) fail(weights == &Q ? "Q" : "Qf", "weights must be finite and non-negative");
+  for (double r : R)
+    if (!(std::isfinite(r) && r >= 0)) fail("R", "weights must be finite and non-negative");
+  for (double g : gamma_over_var)
+    if (!std::isfinite(g)) fail("gamma_over_var", "must be finite (gamma divided by a zero variance?)");
+  // Every format must be representable before any arithmetic (max_value of a 64-bit format
+  // would shift past the sign bit); too many fraction bits from a knob show up here.
+  const std::pair<const char*, Format> formats[] = {
+      {"fmt.pos", fmt.pos},         {"fmt.yaw", fmt.yaw},       {"fmt.vel", fmt.vel},
+      {"fmt.control", fmt.control}, {"fmt.noise", fmt.noise},   {"fmt.unit", fmt.unit},
+      {"fmt.radius", fmt.radius},   {"fmt.cost", fmt.cost},     {"fmt.weight", fmt.weight},
+      {"fmt.weight_sum", fmt.weight_sum}, {"fmt.update", fmt.update}};
+  for (const auto& [name, f] : formats)
+    if (f.w < 1 || f.w > 63)
+      fail(name, "format " + f.str() + " has a width outside 1..63 (too many fraction bits?)");
+  if (fmt.cordic_iterations < 0 || fmt.ln_iterations < 0 || fmt.exp_iterations < 0)
+    fail("fmt", "iteration counts must be non-negative");
   if (fmt.weight_sum.f != fmt.weight.f) fail("fmt.weight_sum", "needs the weight's fraction bits (exact sums)");
   // The stage-4 sums must be exact (no saturation): K weights of at most 1, and K products
   // e * w with |w| <= sigma * R_max, R_max = sqrt(-2 ln 2^-24) = 5.77 (vectors/NOISE.md).
@@ -231,6 +267,8 @@ KernelOutput run_kernel_fixed(const KernelParams& kp, const KernelInput& in) {
   for (const Fixed& v : r.u_next) out.u_next.push_back(raw_of(v));
   out.u0 = {raw_of(r.u0[0]), raw_of(r.u0[1])};
   out.j_min = raw_of(r.j_min);
+  out.k_min = r.k_min;
+  out.exp_clamped = r.exp_clamped;
   out.weight_sum = raw_of(r.weight_sum);
   out.health = raw_of(r.health);
   return out;

@@ -36,6 +36,10 @@ struct KernelOutput {
   int64_t weight_sum = 0;       // weight_sum format
   int64_t health = 0;           // weight_sum / K, health format
   SaturationCounters saturation;
+  // Observations for coverage (not outputs of the accelerator).
+  int k_min = 0;        // the first trajectory with the smallest cost (its lane: k_min mod P)
+  int exp_clamped = 0;  // trajectories whose (J - Jmin) / lambda reached exp_clamp (approximately:
+                        // compared as J - Jmin >= exp_clamp * lambda in the cost format)
 
   // Physical values of the above.
   std::vector<double> u_next_value(const KernelParams& kp) const;

@@ -40,8 +40,8 @@ target_link_libraries(mppi-rtl-gen-datapaths PRIVATE mppi_rtl_gen CLI11::CLI11)
 # for the tests the same at 3 ns (multiplies split, deeper pipelines) in rtl/datapaths_3ns. The
 # tool rewrites a file only when its content changes, so a stamp tells make that the step ran.
 set(MPPI_RTL_DATAPATHS noise rollout weight seed)
-set(MPPI_RTL_DIR ${CMAKE_BINARY_DIR}/rtl/datapaths)
-set(MPPI_RTL_DIR_3NS ${CMAKE_BINARY_DIR}/rtl/datapaths_3ns)
+set(MPPI_DATAPATHS_DIR ${CMAKE_BINARY_DIR}/rtl/datapaths)
+set(MPPI_DATAPATHS_DIR_3NS ${CMAKE_BINARY_DIR}/rtl/datapaths_3ns)
 # mppi_rtl_datapaths(DIR PERIOD SUFFIX): the generator's files at one clock period, SUFFIX naming
 # the port headers' model classes (--model-suffix); the stamp goes to _rtl_stamps.
 function(mppi_rtl_datapaths dir period suffix)
@@ -64,8 +64,8 @@ function(mppi_rtl_datapaths dir period suffix)
   set(_rtl_stamps ${_rtl_stamps} ${dir}/generated.stamp PARENT_SCOPE)
 endfunction()
 set(_rtl_stamps "")
-mppi_rtl_datapaths(${MPPI_RTL_DIR} 5.0 "")
-mppi_rtl_datapaths(${MPPI_RTL_DIR_3NS} 3.0 _3ns)
+mppi_rtl_datapaths(${MPPI_DATAPATHS_DIR} 5.0 "")
+mppi_rtl_datapaths(${MPPI_DATAPATHS_DIR_3NS} 3.0 _3ns)
 add_custom_target(rtl_datapaths ALL DEPENDS ${_rtl_stamps})
 
 # The top level mppi_accel (accelerator.hpp) with its modules, at 5 ns: rtl/accel_ci (K = 64,
@@ -92,5 +92,5 @@ endforeach()
 add_custom_target(rtl_accel ALL DEPENDS ${_accel_stamps})
 set(MPPI_RTL_ACCEL_DIR ${MPPI_RTL_ACCEL_DIR} PARENT_SCOPE)
 set(MPPI_RTL_DATAPATHS ${MPPI_RTL_DATAPATHS} PARENT_SCOPE)
-set(MPPI_RTL_DIR ${MPPI_RTL_DIR} PARENT_SCOPE)
-set(MPPI_RTL_DIR_3NS ${MPPI_RTL_DIR_3NS} PARENT_SCOPE)
+set(MPPI_DATAPATHS_DIR ${MPPI_DATAPATHS_DIR} PARENT_SCOPE)
+set(MPPI_DATAPATHS_DIR_3NS ${MPPI_DATAPATHS_DIR_3NS} PARENT_SCOPE)

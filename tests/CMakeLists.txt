@@ -52,14 +52,14 @@ foreach(bug IN ITEMS 0 1 2 3 4)
 endforeach()
 
 # rtl_gen's scheduler and the generated datapath modules (written by rtl_gen/CMakeLists.txt into
-# MPPI_RTL_DIR in the build tree): schedules; lint where any output at all fails the test;
+# MPPI_DATAPATHS_DIR in the build tree): schedules; lint where any output at all fails the test;
 # the Verilated modules against the C simulation.
 mppi_test(test_rtl_schedule SOURCES test_rtl_schedule.cpp LIBS mppi_rtl_gen)
 
 find_program(MPPI_VERILATOR_EXE verilator)
 find_program(MPPI_IVERILOG_EXE iverilog)
 foreach(m IN LISTS MPPI_RTL_DATAPATHS)
-  foreach(v IN ITEMS ${MPPI_RTL_DIR}/${m}.v ${MPPI_RTL_DIR_3NS}/${m}.v)
+  foreach(v IN ITEMS ${MPPI_DATAPATHS_DIR}/${m}.v ${MPPI_DATAPATHS_DIR_3NS}/${m}.v)
     set(name ${m})
     if(v MATCHES "_3ns/")
       set(name ${m}_3ns)
@@ -85,8 +85,8 @@ if(MPPI_VERILATOR_EXE)
     SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/rtl_datapaths
     BINARY_DIR ${CMAKE_CURRENT_BINARY_DIR}/rtl_datapaths
     CMAKE_ARGS -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
-               -DMPPI_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DMPPI_RTL_DIR=${MPPI_RTL_DIR}
-               -DMPPI_RTL_DIR_3NS=${MPPI_RTL_DIR_3NS}
+               -DMPPI_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DMPPI_DATAPATHS_DIR=${MPPI_DATAPATHS_DIR}
+               -DMPPI_DATAPATHS_DIR_3NS=${MPPI_DATAPATHS_DIR_3NS}
                -DMPPI_RTL_GEN_LIB=$<TARGET_FILE:mppi_rtl_gen> -DMPPI_HLS_LIB=$<TARGET_FILE:mppi_hls>
                -DMPPI_SANITIZE=${MPPI_SANITIZE}
     BUILD_ALWAYS ON

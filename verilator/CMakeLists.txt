@@ -69,3 +69,57 @@ function(mppi_verilate)
   target_include_directories(${V_TARGET} SYSTEM PUBLIC ${VERILATOR_ROOT}/include
                              ${VERILATOR_ROOT}/include/vltstd)
 endfunction()
+
+# --- The accelerator as run-time plugins (accel_model.hpp) ---------------------------------------
+# Every build of mppi_accel (the generated ci and paper designs; with -DMPPI_RTL_DIR=DIR also the
+# Verilog in DIR, design "external") becomes build/verilator/plugins/libmppi_accel_<design>.so,
+# built by build_accel_plugin.sh at build time (the Verilog is generated at build time too), and
+# loaded by the testbench (mppi regress, --controller rtl) with load_accel_model().
+set(MPPI_RTL_DIR "" CACHE PATH "Also build the testbench's model from this directory of Verilog (top mppi_accel)")
+option(MPPI_TRACE_FST "Accelerator plugins trace FST instead of VCD" OFF)
+set(MPPI_VERILATOR_THREADS 1 CACHE STRING "Verilator --threads of the accelerator plugins")
+set(MPPI_VERILATOR_OPT "-O1" CACHE STRING "C++ optimisation of the Verilated accelerator plugins")
+set(MPPI_ACCEL_PLUGIN_DIR ${CMAKE_BINARY_DIR}/verilator/plugins)
+set(MPPI_ACCEL_PLUGIN_DIR ${MPPI_ACCEL_PLUGIN_DIR} PARENT_SCOPE)
+set(_plugin_args --trace-depth ${MPPI_TRACE_DEPTH} --threads ${MPPI_VERILATOR_THREADS} --opt ${MPPI_VERILATOR_OPT} --quiet)
+if(MPPI_TRACE_FST)
+  list(APPEND _plugin_args --fst)
+endif()
+set(_plugin_deps ${CMAKE_CURRENT_SOURCE_DIR}/build_accel_plugin.sh ${CMAKE_CURRENT_SOURCE_DIR}/accel_plugin.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/accel_model.hpp ${CMAKE_CURRENT_SOURCE_DIR}/model_harness.hpp)
+set(_plugins "")
+set(_designs "")
+foreach(tag IN ITEMS ci paper external)
+  if(tag STREQUAL "external")
+    if(NOT MPPI_RTL_DIR)
+      continue()
+    endif()
+    set(rtl ${MPPI_RTL_DIR})
+    file(GLOB _ext_sources CONFIGURE_DEPENDS ${MPPI_RTL_DIR}/*.v ${MPPI_RTL_DIR}/*.sv)
+    set(deps ${_ext_sources})
+  else()
+    set(rtl ${MPPI_RTL_ACCEL_DIR}/accel_${tag})
+    set(deps ${rtl}/generated.stamp)
+  endif()
+  set(so ${MPPI_ACCEL_PLUGIN_DIR}/libmppi_accel_${tag}.so)
+  add_custom_command(
+    OUTPUT ${so}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build_accel_plugin.sh --rtl ${rtl} --out ${so} --design ${tag}
+            --work ${MPPI_ACCEL_PLUGIN_DIR}/${tag}.work ${_plugin_args}
+    DEPENDS ${deps} ${_plugin_deps}
+    COMMENT "Verilating mppi_accel (${tag}) into ${so}"
+    VERBATIM)
+  list(APPEND _plugins ${so})
+  list(APPEND _designs ${tag})
+endforeach()
+add_custom_target(accel_plugins ALL DEPENDS ${_plugins})
+add_dependencies(accel_plugins rtl_accel)
+
+add_library(mppi_accel_loader accel_loader.cpp)
+target_include_directories(mppi_accel_loader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+list(JOIN _designs "," _designs_text)
+target_compile_definitions(mppi_accel_loader PRIVATE MPPI_ACCEL_PLUGIN_DIR="${MPPI_ACCEL_PLUGIN_DIR}"
+                           MPPI_ACCEL_DESIGNS="${_designs_text}")
+target_link_libraries(mppi_accel_loader PUBLIC ${CMAKE_DL_LIBS})
+# Whoever loads a model needs the plugins built.
+add_dependencies(mppi_accel_loader accel_plugins)

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <verilated.h>
+#include "x_random_args.hpp"
 #if MPPI_TRACE_FST
 #include <verilated_fst_c.h>
 #else
@@ -37,12 +38,6 @@ struct VitisPins {
   template <class Top> static auto& rst(Top& t) { return t.ap_rst; }
   static constexpr bool rst_active_high = true;
 };
-
-// Arguments for a run with random X values (models built with X_UNIQUE): the seed, and
-// "randomise the initial values", without which uninitialised state is all zeros.
-inline std::vector<std::string> x_random_args(std::uint64_t seed) {
-  return {"+verilator+seed+" + std::to_string(seed), "+verilator+rand+reset+2"};
-}
 
 template <class Top, class Pins = VitisPins>
 class ModelHarness {

@@ -1,0 +1,53 @@
+// mppi regress: the RTL regression over the recorded transactions (apps/testbench/regression.hpp).
+// Exit status 0 only when every transaction passed both checks.
+#include <iostream>
+#include <stdexcept>
+
+#include "accel_model.hpp"
+#include "regression.hpp"
+#include "run_support.hpp"
+#include "subcommands.hpp"
+
+namespace mppi::cli {
+
+void register_regress(CLI::App& app) {
+  struct Opts {
+    tb::RegressionOptions r;
+    std::string shard = "0/1";
+    std::uint64_t seed = 0;
+  };
+  auto o = std::make_shared<Opts>();
+  o->r.vectors = std::string(MPPI_VECTORS_DIR) + "/transactions";
+  std::string designs;
+  for (const auto& d : vl::built_accel_designs()) designs += (designs.empty() ? "" : ", ") + d;
+  auto* cmd = app.add_subcommand("regress", "recorded transactions through the Verilated accelerator: bit-exact vs the C "
+                                            "simulation, within tolerance of golden; cycle table and reports");
+  cmd->add_option("--design", o->r.design, "built design (" + designs + ") or a model plugin .so")->capture_default_str();
+  cmd->add_option("--vectors", o->r.vectors, "directory of recorded transaction files")->capture_default_str();
+  cmd->add_option("--tests", o->r.tests, "all, a count (the first N files), or test names (e.g. track1_start00,track2)")
+      ->capture_default_str();
+  cmd->add_option("--shard", o->shard, "run only shard I of N (file i goes to shard i mod N)")->capture_default_str();
+  cmd->add_option("--transactions", o->r.transactions, "per file, 0 = all")->capture_default_str();
+  cmd->add_option("--jobs,-j", o->r.jobs, "worker threads, each with its own model")->capture_default_str();
+  cmd->add_option("--gap", o->r.gap, "idle cycles between ap_ready and the next ap_start (0: back to back)")
+      ->capture_default_str();
+  cmd->add_option("--watchdog", o->r.watchdog, "cycles without ap_done before a transaction fails (0: from the design)")
+      ->capture_default_str();
+  auto* seed = cmd->add_option("--seed", o->seed, "random X initial values with this +verilator+seed+");
+  cmd->add_option("--out", o->r.out, "report directory")->capture_default_str();
+  cmd->add_option("--junit", o->r.junit, "also write the JUnit XML to this file");
+  cmd->add_flag("--trace-on-fail", o->r.trace_on_fail, "rerun a failing test tracing its first failing transaction");
+  cmd->add_option("--trace", o->r.trace, "trace the first selected test into this VCD/FST file");
+  cmd->add_option("--trace-from", o->r.trace_from, "first traced cycle (of that test's run)");
+  cmd->add_option("--trace-to", o->r.trace_to, "last traced cycle");
+  cmd->add_flag("--quiet,-q", o->r.quiet, "no per-test progress lines");
+  cmd->callback([o, seed] {
+    parse_shard(o->shard, o->r.shard, o->r.shards);
+    if (seed->count()) o->r.x_seed = o->seed;
+    const tb::RegressionSummary s = tb::run_regression(o->r, std::cout);
+    if (!s.pass) throw std::runtime_error("regress: " + std::to_string(s.failed) + " of " + std::to_string(s.transactions) +
+                                          " transactions failed");
+  });
+}
+
+}  // namespace mppi::cli

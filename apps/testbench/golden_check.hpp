@@ -1,0 +1,26 @@
+// GoldenCheck: the RTL's outputs against the recorded golden (Eigen, double) outputs of the
+// same step, within the documented kernel tolerance (apps/csim_accuracy.hpp, kernel_tolerance:
+// per control on u_next and u0, Cauchy-Schwarz bound on Jmin). The scoreboard's comparator for
+// the second check; the first is bit-exact against the C simulation.
+#pragma once
+
+#include <optional>
+
+#include "accel_transaction.hpp"
+#include "csim_accuracy.hpp"
+#include "scoreboard.hpp"
+
+namespace mppi::tb {
+
+class GoldenCheck {
+ public:
+  explicit GoldenCheck(const hls::KernelParams& kp) : tol_(kernel_tolerance(kp)) {}
+  // `expected` carries the golden outputs; nullopt when within tolerance or there are none.
+  std::optional<uvm::Mismatch> operator()(const AccelTransaction& expected, const AccelTransaction& actual) const;
+  const Tolerance& tolerance() const { return tol_; }
+
+ private:
+  Tolerance tol_;
+};
+
+}  // namespace mppi::tb

@@ -1,0 +1,382 @@
+#include "regression.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "accel_environment.hpp"
+#include "atomic_file.hpp"
+#include "cosim_report.hpp"
+#include "csim_controller.hpp"
+#include "report_server.hpp"
+#include "test.hpp"
+#include "transaction_file.hpp"
+
+namespace mppi::tb {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+struct TraceWindow {
+  std::string file;
+  std::uint64_t from = 0, to = 0;
+};
+
+// One transaction file through one fresh model: the uvm test.
+class FileTest final : public uvm::Test {
+ public:
+  FileTest(const std::string& name, uvm::ReportServer& reports, const RegressionOptions& o,
+           const vectors::TransactionFile& file, std::optional<TraceWindow> trace)
+      : uvm::Test(name, reports), o_(o), file_(file), trace_(std::move(trace)) {}
+
+  void build() override {
+    std::vector<std::string> args;
+    if (o_.x_seed) args = vl::x_random_args(*o_.x_seed);
+    model_ = vl::load_accel_model(vl::accel_plugin_path(o_.design), args);
+    if (trace_) model_->trace_window(trace_->file, trace_->from, trace_->to);
+    clock_ = std::make_unique<AccelClock>(*model_);
+    const int lanes = model_->info().P > 0 ? model_->info().P : 4;
+    const hls::KernelParams kp = kernel_params(file_.params, lanes);
+    env_ = std::make_unique<AccelEnvironment>(*model_, *clock_, reports(), kp, AccelEnvironment::Config{o_.watchdog, true});
+    const auto t0 = Clock::now();
+    const std::size_t n = o_.transactions > 0 ? std::min<std::size_t>(o_.transactions, file_.transactions.size())
+                                              : file_.transactions.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      AccelTransaction t;
+      t.id = i;
+      t.source = name() + "#" + std::to_string(i);
+      t.kp = std::make_shared<const hls::KernelParams>(kp);
+      t.in = kernel_input(kp, file_.transactions[i].in);
+      t.golden = file_.transactions[i].out;
+      env_->submit(t, o_.gap);
+    }
+    csim_seconds = seconds_since(t0);
+    run_start_ = Clock::now();
+  }
+  uvm::Environment& env() override { return *env_; }
+  void report() override {
+    sim_seconds = seconds_since(run_start_);
+    if (model_) {
+      cycles = model_->cycle();
+      model_->close_trace();
+    }
+  }
+  const AccelEnvironment* environment() const { return env_.get(); }
+  const vl::AccelModel* model() const { return model_.get(); }
+
+  double csim_seconds = 0, sim_seconds = 0;
+  std::uint64_t cycles = 0;
+
+ private:
+  const RegressionOptions& o_;
+  const vectors::TransactionFile& file_;
+  std::optional<TraceWindow> trace_;
+  std::unique_ptr<vl::AccelModel> model_;
+  std::unique_ptr<AccelClock> clock_;
+  std::unique_ptr<AccelEnvironment> env_;
+  Clock::time_point run_start_ = Clock::now();
+};
+
+struct FileResult {
+  std::string name;
+  std::vector<TransactionRecord> records;  // completed or not, in id order
+  std::vector<uvm::Message> messages;      // warnings and worse
+  std::size_t errors = 0;
+  std::uint64_t cycles = 0;
+  double csim_seconds = 0, sim_seconds = 0;
+  std::string trace;  // the failure trace written, if any
+  std::string design;
+};
+
+std::string stem_of(const std::string& path) { return fs::path(path).stem().string(); }
+
+FileResult run_file(const RegressionOptions& o, const std::string& path, std::optional<TraceWindow> trace) {
+  const vectors::TransactionFile file = vectors::load_transactions(path);
+  FileResult r;
+  r.name = stem_of(path);
+  uvm::ReportServer reports(nullptr);  // messages go to the reports, not interleaved on stderr
+  FileTest test(r.name, reports, o, file, std::move(trace));
+  test.run();
+  r.errors = reports.count(uvm::Severity::error) + reports.count(uvm::Severity::fatal);
+  r.messages = reports.messages();
+  r.cycles = test.cycles;
+  r.csim_seconds = test.csim_seconds;
+  r.sim_seconds = test.sim_seconds;
+  if (test.model()) r.design = test.model()->info().design;
+  if (const AccelEnvironment* env = test.environment()) {
+    for (const auto& [id, rec] : env->records()) r.records.push_back(rec);
+  }
+  // Transactions that failed: named by a message; an uncompleted one failed too.
+  return r;
+}
+
+bool failed(const FileResult& f, const TransactionRecord& t) {
+  if (!t.completed) return true;
+  for (const auto& m : f.messages)
+    if (m.severity >= uvm::Severity::error && m.txn == t.id) return true;
+  return false;
+}
+std::string first_error(const FileResult& f, std::optional<std::uint64_t> txn) {
+  for (const auto& m : f.messages)
+    if (m.severity >= uvm::Severity::error && (!txn || m.txn == txn)) return "[" + m.id + "] " + m.text;
+  return "";
+}
+
+std::string xml_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+std::string junit(const std::vector<FileResult>& files, double clock_mhz) {
+  std::ostringstream s;
+  std::size_t tests = 0, failures = 0;
+  for (const auto& f : files)
+    for (const auto& t : f.records) {
+      ++tests;
+      failures += failed(f, t);
+    }
+  s << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"mppi_rtl_regression\" tests=\"" << tests
+    << "\" failures=\"" << failures << "\">\n";
+  for (const auto& f : files) {
+    std::size_t ff = 0;
+    for (const auto& t : f.records) ff += failed(f, t);
+    s << " <testsuite name=\"" << xml_escape(f.name) << "\" tests=\"" << f.records.size() + 1 << "\" failures=\""
+      << ff << "\" time=\"" << f.sim_seconds << "\">\n";
+    for (const auto& t : f.records) {
+      s << "  <testcase classname=\"" << xml_escape(f.name) << "\" name=\"transaction_" << t.id << "\" time=\""
+        << (t.completed ? t.timing.latency() / clock_mhz * 1e-6 : 0.0) << "\"";
+      if (failed(f, t)) {
+        const std::string e = t.completed ? first_error(f, t.id) : "not completed: " + first_error(f, std::nullopt);
+        s << ">\n   <failure message=\"" << xml_escape(e) << "\"/>\n  </testcase>\n";
+      } else {
+        s << "/>\n";
+      }
+    }
+    // Errors not tied to a transaction (protocol, environment).
+    std::string loose;
+    for (const auto& m : f.messages)
+      if (m.severity >= uvm::Severity::error && !m.txn) loose += "[" + m.id + "] " + m.text + "\n";
+    s << "  <testcase classname=\"" << xml_escape(f.name) << "\" name=\"protocol\"";
+    if (loose.empty())
+      s << "/>\n";
+    else
+      s << ">\n   <failure message=\"" << xml_escape(loose.substr(0, loose.find('\n'))) << "\">" << xml_escape(loose)
+        << "</failure>\n  </testcase>\n";
+    s << " </testsuite>\n";
+  }
+  s << "</testsuites>\n";
+  return s.str();
+}
+
+std::string csv(const std::vector<FileResult>& files, double clock_mhz) {
+  std::ostringstream s;
+  s << "test,transaction,start_cycle,ready_cycle,done_cycle,latency_cycles,interval_cycles,latency_us,"
+       "u0_steer,u0_accel,j_min,status,first_error\n";
+  for (const auto& f : files)
+    for (const auto& t : f.records) {
+      s << f.name << "," << t.id << ",";
+      if (t.completed) {
+        s << t.timing.start << "," << t.timing.ready << "," << t.timing.done << "," << t.timing.latency() << ","
+          << (t.timing.interval ? std::to_string(*t.timing.interval) : "") << "," << t.timing.latency() / clock_mhz
+          << "," << t.rtl.u0(0) << "," << t.rtl.u0(1) << "," << t.rtl.j_min << ",";
+      } else {
+        s << ",,,,,,,,,";
+      }
+      std::string e = failed(f, t) ? first_error(f, t.completed ? std::optional(t.id) : std::nullopt) : "";
+      std::replace(e.begin(), e.end(), ',', ';');
+      std::replace(e.begin(), e.end(), '"', '\'');
+      s << (failed(f, t) ? "fail" : "pass") << ",\"" << e << "\"\n";
+    }
+  return s.str();
+}
+
+}  // namespace
+
+std::vector<std::string> select_tests(const std::string& dir, const std::string& tests) {
+  std::vector<std::string> all = vectors::list_transaction_files(dir);
+  if (all.empty()) throw std::runtime_error(dir + ": no transaction files");
+  if (tests.empty() || tests == "all") return all;
+  if (std::all_of(tests.begin(), tests.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+    const std::size_t n = std::stoul(tests);
+    if (n == 0) throw std::runtime_error("--tests 0: nothing to run");
+    all.resize(std::min(n, all.size()));
+    return all;
+  }
+  std::vector<std::string> out;
+  std::stringstream ss(tests);
+  std::string name;
+  while (std::getline(ss, name, ',')) {
+    if (name.empty()) continue;
+    bool found = false;
+    for (const auto& p : all)
+      if (stem_of(p) == name || fs::path(p).filename() == name || stem_of(p).starts_with(name + "_")) {
+        if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
+        found = true;
+      }
+    if (!found) throw std::runtime_error("--tests: no transaction file '" + name + "' in " + dir);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+RegressionSummary run_regression(const RegressionOptions& o, std::ostream& out) {
+  const auto t0 = Clock::now();
+  if (o.shards < 1 || o.shard < 0 || o.shard >= o.shards)
+    throw std::runtime_error("--shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards) + ": out of range");
+  if (o.jobs < 1) throw std::runtime_error("--jobs must be at least 1");
+  std::vector<std::string> selected = select_tests(o.vectors, o.tests), paths;
+  for (std::size_t i = 0; i < selected.size(); ++i)
+    if (static_cast<int>(i % static_cast<std::size_t>(o.shards)) == o.shard) paths.push_back(selected[i]);
+  if (paths.empty()) throw std::runtime_error("shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards) + " has no tests");
+  // Bad input fails here, before any simulation or report: every file must load, and the design.
+  for (const auto& p : paths) (void)vectors::load_transactions(p);
+  const vl::AccelInfo info = vl::load_accel_model(vl::accel_plugin_path(o.design))->info();
+  const double clock_mhz = 200.0;
+
+  out << "regress: " << paths.size() << " test(s) from " << o.vectors << " on design '" << info.design << "'";
+  if (info.K) out << " (K=" << info.K << " N=" << info.N << " P=" << info.P << ", generated FSM " << info.cycles << " cycles)";
+  out << ", " << o.jobs << " job(s)";
+  if (o.x_seed) out << ", X seed " << *o.x_seed;
+  out << "\n" << std::flush;
+
+  std::vector<FileResult> results(paths.size());
+  std::atomic<std::size_t> next{0}, finished{0};
+  std::mutex print;
+  std::string first_failure;
+  auto worker = [&] {
+    if (o.jobs > 1) omp_set_num_threads(1);  // the workers are the parallelism
+    for (std::size_t i; (i = next++) < paths.size();) {
+      std::optional<TraceWindow> trace;
+      if (!o.trace.empty() && i == 0) trace = TraceWindow{o.trace, o.trace_from, o.trace_to};
+      FileResult r = run_file(o, paths[i], trace);
+      if (r.errors && o.trace_on_fail) {
+        // Rerun the file with a window around its first failing transaction: the same inputs
+        // and a fresh model make the rerun cycle-identical.
+        std::uint64_t from = 0, to = 0;
+        for (const auto& t : r.records)
+          if (failed(r, t)) {
+            from = t.timing.start > 10 ? t.timing.start - 10 : 0;
+            to = t.completed ? t.timing.done + 10 : t.timing.start + std::max<std::uint64_t>(info.cycles, 1000) * 3;
+            if (!t.completed) from = 0;
+            break;
+          }
+        if (to == 0) to = r.cycles;
+        const std::string file =
+            (fs::path(o.out) / (r.name + "_fail" + (info.fst ? ".fst" : ".vcd"))).string();
+        fs::create_directories(o.out);
+        FileResult again = run_file(o, paths[i], TraceWindow{file, from, to});
+        r.trace = file + " (cycles " + std::to_string(from) + ".." + std::to_string(to) + ")";
+      }
+      const std::size_t done = ++finished;
+      if (!o.quiet) {
+        std::size_t pass = 0;
+        for (const auto& t : r.records) pass += !failed(r, t);
+        const std::lock_guard<std::mutex> lock(print);
+        char line[256];
+        std::snprintf(line, sizeof line, "[%3zu/%zu] %-16s %2zu/%zu pass  %8llu cycles  %6.1f kcycles/s  (%.0f s)\n", done,
+                      paths.size(), r.name.c_str(), pass, r.records.size(), static_cast<unsigned long long>(r.cycles),
+                      r.sim_seconds > 0 ? r.cycles / r.sim_seconds / 1e3 : 0.0, seconds_since(t0));
+        out << line;
+        if (r.errors) out << "          first error: " << first_error(r, std::nullopt) << "\n";
+        if (!r.trace.empty()) out << "          trace: " << r.trace << "\n";
+        out << std::flush;
+      }
+      results[i] = std::move(r);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 1; j < std::min<int>(o.jobs, static_cast<int>(paths.size())); ++j) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+
+  // Aggregate in file order, whatever the threads did.
+  RegressionSummary s;
+  s.files = results.size();
+  std::vector<uvm::TxnTiming> timings;
+  uvm::ReportServer merged(nullptr);
+  std::uint64_t offset = 0, id = 0;
+  const hls::KernelParams kp0 = kernel_params(vectors::load_transactions(paths[0]).params, info.P > 0 ? info.P : 4);
+  MppiCoverage coverage(kp0);
+  for (const auto& f : results) {
+    for (const auto& t : f.records) {
+      ++s.transactions;
+      if (failed(f, t)) {
+        ++s.failed;
+        if (first_failure.empty()) first_failure = f.name + ": " + first_error(f, t.completed ? std::optional(t.id) : std::nullopt);
+      } else {
+        ++s.passed;
+      }
+      if (t.completed) {
+        // One long run as the table sees it: files back to back.
+        uvm::TxnTiming g = t.timing;
+        g.id = id;
+        g.start += offset;
+        g.ready += offset;
+        g.done += offset;
+        timings.push_back(g);
+        if (failed(f, t)) merged.error(f.name, first_error(f, t.id), id);
+        coverage.sample(t.coverage);
+      }
+      ++id;
+    }
+    for (const auto& m : f.messages)
+      if (m.severity >= uvm::Severity::error && !m.txn) merged.error(f.name, m.text);
+    offset += f.cycles;
+    s.cycles += f.cycles;
+    s.sim_seconds += f.sim_seconds;
+    s.csim_seconds += f.csim_seconds;
+  }
+  s.pass = s.failed == 0 && s.transactions > 0 && merged.exit_status() == 0;
+
+  const uvm::CosimReport table(info.design, clock_mhz, timings, merged);
+  fs::create_directories(o.out);
+  const fs::path dir(o.out);
+  write_file_atomic((dir / "cosim.txt").string(), table.text());
+  write_file_atomic((dir / "transactions.csv").string(), csv(results, clock_mhz));
+  const std::string xml = junit(results, clock_mhz);
+  write_file_atomic((dir / "junit.xml").string(), xml);
+  if (!o.junit.empty()) write_file_atomic(o.junit, xml);
+  coverage.collector().write((dir / "coverage.txt").string(), (dir / "coverage.json").string());
+  s.wall_seconds = seconds_since(t0);
+
+  out << "\n" << table.text();
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "\nregress: %zu/%zu transactions passed (bit-exact vs C simulation, within tolerance of golden) in %zu "
+                "test(s); %s\n"
+                "regress: %llu cycles simulated, %.1f kcycles/s per job (testbench included); C simulation %.1f s, "
+                "RTL %.1f s, wall %.1f s\n",
+                s.passed, s.transactions, s.files, s.pass ? "PASS" : "FAIL", static_cast<unsigned long long>(s.cycles),
+                s.sim_seconds > 0 ? s.cycles / s.sim_seconds / 1e3 : 0.0, s.csim_seconds, s.sim_seconds, s.wall_seconds);
+  out << line;
+  out << "regress: functional coverage " << coverage.collector().coverage() << "% ("
+      << (coverage.collector().goals_met() ? "all goals met" : "goals not all met") << "), see " << (dir / "coverage.txt").string() << "\n";
+  if (!first_failure.empty()) out << "regress: first failure: " << first_failure << "\n";
+  out << "regress: reports in " << o.out << " (cosim.txt, transactions.csv, junit.xml, coverage.txt/json)\n";
+  return s;
+}
+
+}  // namespace mppi::tb

@@ -1,0 +1,51 @@
+// The RTL regression: recorded transaction files (one "test" each) through the Verilated
+// accelerator in AccelEnvironment, files spread over worker threads (each its own model), with
+// progress, a Vitis-cosim table, per-transaction CSV, JUnit XML and coverage reports. Every
+// file runs on a fresh model after reset, so its cycles (and a trace window) are reproducible
+// on a rerun of that file alone.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mppi::tb {
+
+struct RegressionOptions {
+  std::string design = "paper";  // a built design (vl::accel_plugin_path) or a plugin file
+  std::string vectors;           // directory of transaction files
+  std::string tests = "all";     // "all", a count (the first N files) or names/stems, comma-separated
+  int shard = 0, shards = 1;     // file i (in name order, after --tests) runs in shard i mod shards
+  int transactions = 0;          // per file, 0: all
+  int jobs = 1;                  // worker threads
+  unsigned gap = 0;              // idle cycles between ap_ready and the next ap_start
+  std::uint64_t watchdog = 0;    // cycles; 0: from the design's cycle count
+  std::optional<std::uint64_t> x_seed;  // random X initial values with this seed
+  std::string out = "regress";   // report directory
+  std::string junit;             // also write the JUnit XML here
+  bool trace_on_fail = false;    // rerun a failing file tracing its first failing transaction
+  std::string trace;             // trace the first selected file ...
+  std::uint64_t trace_from = 0, trace_to = std::numeric_limits<std::uint64_t>::max();  // ... over these cycles
+  bool quiet = false;            // no per-file progress lines
+};
+
+struct RegressionSummary {
+  std::size_t files = 0, transactions = 0, passed = 0, failed = 0;
+  std::uint64_t cycles = 0;       // simulated, all files
+  double sim_seconds = 0;         // wall time in the run phases (testbench included), summed over workers
+  double csim_seconds = 0;        // wall time of the expected outputs (C simulation)
+  double wall_seconds = 0;
+  bool pass = false;
+};
+
+// Runs, prints progress and the table to `out`, writes the reports; throws std::runtime_error
+// on bad input (a file, a design, a selection) before any report is written.
+RegressionSummary run_regression(const RegressionOptions& o, std::ostream& out);
+
+// The files of `dir` selected by `tests`; throws naming an unknown test.
+std::vector<std::string> select_tests(const std::string& dir, const std::string& tests);
+
+}  // namespace mppi::tb

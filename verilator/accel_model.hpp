@@ -1,0 +1,80 @@
+// AccelModel: the Verilated mppi_accel behind a plain interface, so the testbench and the `mppi`
+// program compile without Verilator headers and load any build of the design at run time: the
+// generated ci and paper designs, Verilog from elsewhere (-DMPPI_RTL_DIR) or a mutant. Each build
+// is a plugin (a shared object made by build_accel_plugin.sh) exporting mppi_accel_create().
+//
+// The pins are the design's ports (rtl_gen/ACCELERATOR.md) as plain members named like the
+// ports, so uvm_lite's bus adapters (vitis_buses.hpp) work on AccelPins as on a Verilated top.
+// Inputs written here reach the model at the next posedge()/settle(); outputs are the values
+// after the last of them.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "x_random_args.hpp"
+
+namespace mppi::vl {
+
+struct AccelPins {
+  // inputs
+  bool ap_rst = true;
+  bool ap_start = false;
+  std::uint64_t x0_q0 = 0, u_in_q0 = 0, xref_q0 = 0;
+  std::uint64_t seed = 0, step = 0;
+  // outputs
+  bool ap_done = false, ap_idle = false, ap_ready = false;
+  std::uint64_t x0_address0 = 0, u_in_address0 = 0, xref_address0 = 0, u_out_address0 = 0;
+  bool x0_ce0 = false, u_in_ce0 = false, xref_ce0 = false, u_out_ce0 = false, u_out_we0 = false;
+  std::uint64_t u_out_d0 = 0;
+  std::uint64_t j_min = 0, weight_sum = 0, health = 0, u0_steer = 0, u0_accel = 0;
+  bool j_min_ap_vld = false, weight_sum_ap_vld = false, health_ap_vld = false;
+  bool u0_steer_ap_vld = false, u0_accel_ap_vld = false;
+};
+
+// What the build knows of the design: its sizes and the generator's cycle counts (0 when the
+// Verilog came from elsewhere without an info header).
+struct AccelInfo {
+  std::string design;  // e.g. "paper", or the RTL directory
+  int K = 0, N = 0, P = 0, G = 0;
+  long long cycles = 0;        // the generated FSM's ap_start -> ap_done
+  long long model_cycles = 0;  // rtl_gen's latency model
+  bool fst = false;            // traces are FST (else VCD)
+  int threads = 1;             // Verilator --threads
+};
+
+class AccelModel {
+ public:
+  virtual ~AccelModel() = default;
+  virtual const AccelInfo& info() const = 0;
+  virtual AccelPins& pins() = 0;
+  // The rising edge of the next cycle (cycle() increments), and the falling edge after it; the
+  // pins are copied in before and out after each.
+  virtual void posedge() = 0;
+  virtual void settle() = 0;
+  // ap_rst held over `cycles` rising edges.
+  virtual void reset(unsigned cycles) = 0;
+  virtual std::uint64_t cycle() const = 0;
+  // Trace cycles [from, to] into file (vl::ModelHarness::trace_window).
+  virtual void trace_window(const std::string& file, std::uint64_t from, std::uint64_t to) = 0;
+  virtual void close_trace() = 0;
+  // A bare eval of the model with no pin copies: the baseline of the testbench-overhead figure.
+  virtual void bare_cycle() = 0;
+};
+
+// Loads the plugin at `path` and makes a model; `args` go to the VerilatedContext before the
+// model exists (e.g. vl::x_random_args(seed)). Throws std::runtime_error naming the file.
+std::unique_ptr<AccelModel> load_accel_model(const std::string& path, const std::vector<std::string>& args = {});
+
+// The plugin of a design built with the project ("ci", "paper", "external" with -DMPPI_RTL_DIR),
+// or `name` itself when it names a file.
+std::string accel_plugin_path(const std::string& name);
+// The designs this build made, in the order configured.
+std::vector<std::string> built_accel_designs();
+
+}  // namespace mppi::vl
+
+// The one symbol a plugin exports; sets *out.
+extern "C" void mppi_accel_create(std::unique_ptr<mppi::vl::AccelModel>* out, int argc, const char* const* argv);
