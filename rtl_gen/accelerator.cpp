@@ -434,8 +434,22 @@ AcceleratorBuild emit_accelerator(const hls::KernelParams& kp, const std::filesy
     << "        default: state <= S_IDLE;  // S_DONE: ap_done for one cycle\n"
     << "      endcase\n"
     << "    end\n"
-    << "  end\n\n"
+    << "  end\n\n";
+  // ---- waveform view -------------------------------------------------------------------------
+  v << "  // For waveforms only (nothing reads them; synthesis drops them): the FSM phase by name (show\n"
+    << "  // phase_name as ASCII in GTKWave) and which of the four MPPI stages is working, lane 0 for the\n"
+    << "  // per-lane ones: 1 noise, 2 rollout and cost, 3 weights and weighted sums, 4 update.\n"
+    << "  /* verilator lint_off UNUSEDSIGNAL */\n"
+    << "  wire [47:0] phase_name = state == S_IDLE ? \"IDLE\" : state == S_LOAD ? \"LOAD\" : state == S_ROLL ? \"ROLL\" :\n"
+    << "                          state == S_WEIGHT ? \"WEIGHT\" : state == S_TREE ? \"TREE\" : state == S_TAIL ? \"TAIL\" :\n"
+    << "                          state == S_WRITE ? \"WRITE\" : \"DONE\";\n"
+    << "  wire stage1_noise = l0_noise_valid;\n"
+    << "  wire stage2_rollout = rl_valid;\n"
+    << "  wire stage3_weight = l0_e_valid;\n"
+    << "  wire stage4_update = state == S_TREE || state == S_TAIL || state == S_WRITE;\n"
+    << "  /* verilator lint_on UNUSEDSIGNAL */\n\n"
     << "endmodule\n";
+  b.lint_waivers += 5;
   b.verilog = v.str();
   write_if_changed(out_dir / "mppi_accel.v", b.verilog);
 

@@ -104,7 +104,7 @@ endif()
 
 # The top level mppi_accel (rtl_gen/accelerator.hpp, written into MPPI_RTL_ACCEL_DIR by the
 # target rtl_accel): lint with both tools (any output fails), and the Verilated module against
-# the C simulation (rtl_accel/, a project of its own for the same reason as rtl_datapaths/).
+# the C simulation (test_rtl_accel, on the plugins of verilator/).
 foreach(tag IN ITEMS ci paper)
   set(d ${MPPI_RTL_ACCEL_DIR}/accel_${tag})
   set(srcs ${d}/mppi_accel.v ${d}/seed.v ${d}/noise.v ${d}/rollout.v ${d}/weight.v ${d}/tail.v)
@@ -120,20 +120,13 @@ foreach(tag IN ITEMS ci paper)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_clean.cmake)
   endif()
 endforeach()
-if(MPPI_VERILATOR_EXE)
-  ExternalProject_Add(rtl_accel_verilated
-    SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/rtl_accel
-    BINARY_DIR ${CMAKE_CURRENT_BINARY_DIR}/rtl_accel
-    CMAKE_ARGS -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
-               -DMPPI_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DMPPI_RTL_ACCEL_DIR=${MPPI_RTL_ACCEL_DIR}
-               -DMPPI_HLS_LIB=$<TARGET_FILE:mppi_hls> -DMPPI_GOLDEN_LIB=$<TARGET_FILE:mppi_golden>
-               -DMPPI_VECTORS_LIB=$<TARGET_FILE:mppi_vectors> -DMPPI_CSIM_LIB=$<TARGET_FILE:mppi_csim>
-               -DMPPI_SANITIZE=${MPPI_SANITIZE}
-    BUILD_ALWAYS ON
-    INSTALL_COMMAND ""
-    DEPENDS rtl_accel mppi_hls mppi_golden mppi_vectors mppi_csim)
-  foreach(t IN ITEMS CiBitExact PaperBitExact PaperRecorded)
-    add_test(NAME RtlAccel.${t} COMMAND ${CMAKE_CURRENT_BINARY_DIR}/rtl_accel/test_rtl_accel --gtest_filter=RtlAccel.${t})
-  endforeach()
+# The Verilated accelerator (verilator/ plugins) against the C simulation: a hand-written driver
+# (test_rtl_accel) and the MPPI testbench on uvm_lite (test_testbench: the regression on subsets
+# at ci and paper, X seeds, reset in the middle of a transaction, back-to-back and gapped starts,
+# traces).
+if(verilator_FOUND)
+  mppi_test(test_rtl_accel SOURCES test_rtl_accel.cpp LIBS mppi_csim mppi_accel_loader)
+  mppi_test(test_testbench SOURCES test_testbench.cpp LIBS mppi_testbench)
 endif()
 mppi_test(test_latency_model SOURCES test_latency_model.cpp LIBS mppi_rtl_gen)
+include(bad_input.cmake)

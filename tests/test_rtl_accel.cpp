@@ -16,14 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "Vmppi_accel_ci.h"
-#include "Vmppi_accel_paper.h"
+#include "accel_model.hpp"
 #include "csim_controller.hpp"
 #include "kernel.hpp"
-#include "mppi_accel_ci_info.h"
-#include "mppi_accel_paper_info.h"
 #include "transaction_file.hpp"
-#include "verilated.h"
 
 using namespace mppi;
 
@@ -76,16 +72,13 @@ struct Result {
   long long cycles = 0;
 };
 
-template <class Model>
+// A hand-written driver (not uvm_lite's, which apps/testbench uses): two independent
+// testbenches agreeing is part of the evidence.
 class Bench {
  public:
-  explicit Bench(const hls::KernelParams& kp)
-      : kp_(kp), context_(std::make_unique<VerilatedContext>()), m_(std::make_unique<Model>(context_.get())) {
-    m_->ap_clk = 0;
-    m_->ap_rst = 1;
+  Bench(const hls::KernelParams& kp, vl::AccelModel& model) : kp_(kp), model_(model), m_(&model.pins()) {
     m_->ap_start = 0;
-    for (int i = 0; i < 3; ++i) tick(nullptr, nullptr);
-    m_->ap_rst = 0;
+    model_.reset(3);
     tick(nullptr, nullptr);
   }
 
@@ -132,8 +125,6 @@ class Bench {
   // One clock: the ports' requests seen before the edge are served after it (read latency 1);
   // a write is taken at the edge.
   void tick(const Memories* mem, Result* res) {
-    m_->ap_clk = 0;
-    m_->eval();
     const bool x0_ce = m_->x0_ce0, u_ce = m_->u_in_ce0, xref_ce = m_->xref_ce0;
     const std::size_t x0_a = m_->x0_address0, u_a = m_->u_in_address0, xref_a = m_->xref_address0;
     if (res && m_->u_out_ce0 && m_->u_out_we0) {
@@ -144,24 +135,23 @@ class Bench {
         ++res->writes[a];
       }
     }
-    m_->ap_clk = 1;
-    m_->eval();
+    model_.posedge();
     if (mem) {
-      if (x0_ce) m_->x0_q0 = static_cast<uint32_t>(mem->x0.at(x0_a));
-      if (u_ce) m_->u_in_q0 = static_cast<uint32_t>(mem->u.at(u_a));
-      if (xref_ce) m_->xref_q0 = static_cast<uint32_t>(mem->xref.at(xref_a));
-      m_->eval();
+      if (x0_ce) m_->x0_q0 = mem->x0.at(x0_a);
+      if (u_ce) m_->u_in_q0 = mem->u.at(u_a);
+      if (xref_ce) m_->xref_q0 = mem->xref.at(xref_a);
     }
+    model_.settle();
   }
 
   hls::KernelParams kp_;
-  std::unique_ptr<VerilatedContext> context_;
-  std::unique_ptr<Model> m_;
+  vl::AccelModel& model_;
+  vl::AccelPins* m_;
 };
 
-template <class Model, class Info>
-void check_inputs(const hls::KernelParams& kp, const std::vector<hls::KernelInput>& inputs) {
-  Bench<Model> bench(kp);
+void check_inputs(vl::AccelModel& model, const hls::KernelParams& kp, const std::vector<hls::KernelInput>& inputs) {
+  const vl::AccelInfo& info = model.info();
+  Bench bench(kp, model);
   for (std::size_t n = 0; n < inputs.size(); ++n) {
     const hls::KernelInput& in = inputs[n];
     const hls::KernelOutput want = hls::run_kernel_fixed(kp, in);
@@ -177,30 +167,31 @@ void check_inputs(const hls::KernelParams& kp, const std::vector<hls::KernelInpu
     EXPECT_EQ(got.weight_sum, want.weight_sum) << "transaction " << n;
     EXPECT_EQ(got.health, want.health) << "transaction " << n;
     // The FSM's own count exactly; the latency model (ACCELERATOR.md) within a few cycles.
-    EXPECT_EQ(got.cycles, Info::kCycles) << "transaction " << n;
-    EXPECT_LE(std::llabs(got.cycles - Info::kModelCycles), 3) << "transaction " << n;
+    EXPECT_EQ(got.cycles, info.cycles) << "transaction " << n;
+    EXPECT_LE(std::llabs(got.cycles - info.model_cycles), 3) << "transaction " << n;
     if (n == 0) {
       std::printf("transaction 0: j_min %lld, weight_sum %lld, health %lld, u0 %lld %lld\n",
                   static_cast<long long>(got.j_min), static_cast<long long>(got.weight_sum),
                   static_cast<long long>(got.health), static_cast<long long>(got.u0[0]), static_cast<long long>(got.u0[1]));
       std::printf("K=%d N=%d P=%d G=%d: measured %lld cycles ap_start -> ap_done, generator %lld, latency model %lld\n",
-                  kp.K, kp.N, kp.P, Info::kG, got.cycles, Info::kCycles, Info::kModelCycles);
+                  kp.K, kp.N, kp.P, info.G, got.cycles, info.cycles, info.model_cycles);
     }
     if (::testing::Test::HasFailure()) return;  // one transaction's report is enough
   }
 }
 
-template <class Model, class Info>
-void check_profile(int transactions, uint64_t rng_seed) {
-  const hls::KernelParams kp = params(Info::kK, Info::kN, Info::kP);
+void check_profile(const std::string& design, int transactions, uint64_t rng_seed) {
+  const auto model = vl::load_accel_model(vl::accel_plugin_path(design));
+  const vl::AccelInfo& info = model->info();
+  const hls::KernelParams kp = params(info.K, info.N, info.P);
   std::mt19937_64 rng(rng_seed);
   std::vector<hls::KernelInput> inputs;
   for (int n = 0; n < transactions; ++n) inputs.push_back(random_input(kp, rng));
-  check_inputs<Model, Info>(kp, inputs);
+  check_inputs(*model, kp, inputs);
 }
 
-TEST(RtlAccel, CiBitExact) { check_profile<Vmppi_accel_ci, mppi_accel_ci_info>(50, 20261213); }
-TEST(RtlAccel, PaperBitExact) { check_profile<Vmppi_accel_paper, mppi_accel_paper_info>(10, 7); }
+TEST(RtlAccel, CiBitExact) { check_profile("ci", 50, 20261213); }
+TEST(RtlAccel, PaperBitExact) { check_profile("paper", 10, 7); }
 
 }  // namespace
 
@@ -211,14 +202,15 @@ namespace {
 // the recorded parameters give (checked: the bits would differ otherwise, and the sizes here).
 TEST(RtlAccel, PaperRecorded) {
   const auto file = vectors::load_transactions(std::string(MPPI_VECTORS_DIR) + "/transactions/track1_start00.txt");
-  const hls::KernelParams kp = kernel_params(file.params, mppi_accel_paper_info::kP);
-  ASSERT_EQ(kp.K, mppi_accel_paper_info::kK);
-  ASSERT_EQ(kp.N, mppi_accel_paper_info::kN);
+  const auto model = vl::load_accel_model(vl::accel_plugin_path("paper"));
+  const hls::KernelParams kp = kernel_params(file.params, model->info().P);
+  ASSERT_EQ(kp.K, model->info().K);
+  ASSERT_EQ(kp.N, model->info().N);
   std::vector<hls::KernelInput> inputs;
   for (std::size_t i = 0; i < file.transactions.size() && inputs.size() < 10; ++i)
     inputs.push_back(kernel_input(kp, file.transactions[i].in));
   ASSERT_GE(inputs.size(), 2u);
-  check_inputs<Vmppi_accel_paper, mppi_accel_paper_info>(kp, inputs);
+  check_inputs(*model, kp, inputs);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "component.hpp"
@@ -27,12 +28,16 @@ class Environment {
   // Cycle loop until no component is busy; a fatal error after max_cycles (a hang guard
   // behind the per-transaction watchdogs).
   void run_phase(std::uint64_t max_cycles);
+  // The same loop for at most `cycles` cycles, without the fatal: a test can stop mid-run (e.g.
+  // to assert reset in the middle of a transaction). True when it ended with nothing busy.
+  bool run_cycles(std::uint64_t cycles);
   void check_phase();
 
  private:
   Clock& clock_;
   ReportServer& reports_;
   std::vector<Component*> components_;
+  std::optional<std::uint64_t> sampled_;  // the last cycle sampled
 };
 
 }  // namespace mppi::uvm

@@ -39,14 +39,14 @@ struct TraceWindow {
 // One transaction file through one fresh model: the uvm test.
 class FileTest final : public uvm::Test {
  public:
-  FileTest(const std::string& name, uvm::ReportServer& reports, const RegressionOptions& o,
+  FileTest(const std::string& name, uvm::ReportServer& reports, const RegressionOptions& o, const std::string& design,
            const vectors::TransactionFile& file, std::optional<TraceWindow> trace)
-      : uvm::Test(name, reports), o_(o), file_(file), trace_(std::move(trace)) {}
+      : uvm::Test(name, reports), o_(o), design_(design), file_(file), trace_(std::move(trace)) {}
 
   void build() override {
     std::vector<std::string> args;
     if (o_.x_seed) args = vl::x_random_args(*o_.x_seed);
-    model_ = vl::load_accel_model(vl::accel_plugin_path(o_.design), args);
+    model_ = vl::load_accel_model(vl::accel_plugin_path(design_), args);
     if (trace_) model_->trace_window(trace_->file, trace_->from, trace_->to);
     clock_ = std::make_unique<AccelClock>(*model_);
     const int lanes = model_->info().P > 0 ? model_->info().P : 4;
@@ -83,6 +83,7 @@ class FileTest final : public uvm::Test {
 
  private:
   const RegressionOptions& o_;
+  std::string design_;
   const vectors::TransactionFile& file_;
   std::optional<TraceWindow> trace_;
   std::unique_ptr<vl::AccelModel> model_;
@@ -104,12 +105,12 @@ struct FileResult {
 
 std::string stem_of(const std::string& path) { return fs::path(path).stem().string(); }
 
-FileResult run_file(const RegressionOptions& o, const std::string& path, std::optional<TraceWindow> trace) {
+FileResult run_file(const RegressionOptions& o, const std::string& design, const std::string& path, std::optional<TraceWindow> trace) {
   const vectors::TransactionFile file = vectors::load_transactions(path);
   FileResult r;
   r.name = stem_of(path);
   uvm::ReportServer reports(nullptr);  // messages go to the reports, not interleaved on stderr
-  FileTest test(r.name, reports, o, file, std::move(trace));
+  FileTest test(r.name, reports, o, design, file, std::move(trace));
   test.run();
   r.errors = reports.count(uvm::Severity::error) + reports.count(uvm::Severity::fatal);
   r.messages = reports.messages();
@@ -215,6 +216,15 @@ std::string csv(const std::vector<FileResult>& files, double clock_mhz) {
 
 }  // namespace
 
+std::string design_for(int K, int N) {
+  for (const std::string& d : vl::built_accel_designs()) {
+    const vl::AccelInfo info = vl::load_accel_model(vl::accel_plugin_path(d))->info();
+    if (info.K == K && info.N == N) return d;
+  }
+  throw std::runtime_error("no built RTL design has K=" + std::to_string(K) + " N=" + std::to_string(N) +
+                           " (generate one with mppi rtl-gen, or pass --design FILE.so)");
+}
+
 std::vector<std::string> select_tests(const std::string& dir, const std::string& tests) {
   std::vector<std::string> all = vectors::list_transaction_files(dir);
   if (all.empty()) throw std::runtime_error(dir + ": no transaction files");
@@ -252,8 +262,20 @@ RegressionSummary run_regression(const RegressionOptions& o, std::ostream& out) 
     if (static_cast<int>(i % static_cast<std::size_t>(o.shards)) == o.shard) paths.push_back(selected[i]);
   if (paths.empty()) throw std::runtime_error("shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards) + " has no tests");
   // Bad input fails here, before any simulation or report: every file must load, and the design.
-  for (const auto& p : paths) (void)vectors::load_transactions(p);
-  const vl::AccelInfo info = vl::load_accel_model(vl::accel_plugin_path(o.design))->info();
+  Params params;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const vectors::TransactionFile f = vectors::load_transactions(paths[i]);
+    if (i == 0) params = f.params;
+    if (f.params.K != params.K || f.params.N != params.N)
+      throw std::runtime_error(paths[i] + ": K=" + std::to_string(f.params.K) + " N=" + std::to_string(f.params.N) +
+                               ", but " + paths[0] + " has K=" + std::to_string(params.K) + " N=" + std::to_string(params.N));
+  }
+  const std::string design = o.design == "auto" ? design_for(params.K, params.N) : o.design;
+  const vl::AccelInfo info = vl::load_accel_model(vl::accel_plugin_path(design))->info();
+  if (info.K && (info.K != params.K || info.N != params.N))
+    throw std::runtime_error("design '" + info.design + "' is built for K=" + std::to_string(info.K) + " N=" +
+                             std::to_string(info.N) + ", the vectors in " + o.vectors + " have K=" +
+                             std::to_string(params.K) + " N=" + std::to_string(params.N));
   const double clock_mhz = 200.0;
 
   out << "regress: " << paths.size() << " test(s) from " << o.vectors << " on design '" << info.design << "'";
@@ -271,7 +293,7 @@ RegressionSummary run_regression(const RegressionOptions& o, std::ostream& out) 
     for (std::size_t i; (i = next++) < paths.size();) {
       std::optional<TraceWindow> trace;
       if (!o.trace.empty() && i == 0) trace = TraceWindow{o.trace, o.trace_from, o.trace_to};
-      FileResult r = run_file(o, paths[i], trace);
+      FileResult r = run_file(o, design, paths[i], trace);
       if (r.errors && o.trace_on_fail) {
         // Rerun the file with a window around its first failing transaction: the same inputs
         // and a fresh model make the rerun cycle-identical.
@@ -287,7 +309,7 @@ RegressionSummary run_regression(const RegressionOptions& o, std::ostream& out) 
         const std::string file =
             (fs::path(o.out) / (r.name + "_fail" + (info.fst ? ".fst" : ".vcd"))).string();
         fs::create_directories(o.out);
-        FileResult again = run_file(o, paths[i], TraceWindow{file, from, to});
+        FileResult again = run_file(o, design, paths[i], TraceWindow{file, from, to});
         r.trace = file + " (cycles " + std::to_string(from) + ".." + std::to_string(to) + ")";
       }
       const std::size_t done = ++finished;
@@ -318,7 +340,7 @@ RegressionSummary run_regression(const RegressionOptions& o, std::ostream& out) 
   std::vector<uvm::TxnTiming> timings;
   uvm::ReportServer merged(nullptr);
   std::uint64_t offset = 0, id = 0;
-  const hls::KernelParams kp0 = kernel_params(vectors::load_transactions(paths[0]).params, info.P > 0 ? info.P : 4);
+  const hls::KernelParams kp0 = kernel_params(params, info.P > 0 ? info.P : 4);
   MppiCoverage coverage(kp0);
   for (const auto& f : results) {
     for (const auto& t : f.records) {

@@ -15,7 +15,8 @@
 namespace mppi::tb {
 
 struct RegressionOptions {
-  std::string design = "paper";  // a built design (vl::accel_plugin_path) or a plugin file
+  std::string design = "auto";   // a built design (vl::accel_plugin_path), a plugin file, or auto:
+                                 // the built design with the vectors' K and N
   std::string vectors;           // directory of transaction files
   std::string tests = "all";     // "all", a count (the first N files) or names/stems, comma-separated
   int shard = 0, shards = 1;     // file i (in name order, after --tests) runs in shard i mod shards
@@ -44,6 +45,9 @@ struct RegressionSummary {
 // Runs, prints progress and the table to `out`, writes the reports; throws std::runtime_error
 // on bad input (a file, a design, a selection) before any report is written.
 RegressionSummary run_regression(const RegressionOptions& o, std::ostream& out);
+
+// The built design (vl::built_accel_designs) for these sizes; throws when there is none.
+std::string design_for(int K, int N);
 
 // The files of `dir` selected by `tests`; throws naming an unknown test.
 std::vector<std::string> select_tests(const std::string& dir, const std::string& tests);

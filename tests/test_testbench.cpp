@@ -1,0 +1,227 @@
+// The MPPI testbench (apps/testbench) on the Verilated accelerator plugins: the regression on
+// subsets at ci and paper, identical results under five X seeds, reset in the middle of a
+// transaction, back-to-back and gapped ap_start, a trace window with the stage signals named,
+// and the failures it must report (a wrong expected value, a watchdog).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "accel_environment.hpp"
+#include "csim_controller.hpp"
+#include "regression.hpp"
+#include "transaction_file.hpp"
+
+using namespace mppi;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kVectors = std::string(MPPI_VECTORS_DIR) + "/transactions";
+const std::string kVectorsCi = std::string(MPPI_VECTORS_DIR) + "/transactions_ci";
+
+std::string temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("mppi_test_testbench_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d.string();
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+tb::RegressionOptions options(const std::string& vectors, const std::string& out) {
+  tb::RegressionOptions o;
+  o.vectors = vectors;
+  o.out = out;
+  o.quiet = true;
+  return o;
+}
+
+TEST(Testbench, CiRegressionPasses) {
+  const std::string out = temp_dir("ci");
+  std::ostringstream log;
+  const tb::RegressionSummary s = tb::run_regression(options(kVectorsCi, out), log);
+  EXPECT_TRUE(s.pass) << log.str();
+  EXPECT_EQ(s.transactions, 100u);
+  EXPECT_EQ(s.passed, 100u);
+  for (const char* f : {"cosim.txt", "transactions.csv", "junit.xml", "coverage.txt", "coverage.json"})
+    EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
+  EXPECT_NE(slurp(out + "/cosim.txt").find("Pass"), std::string::npos);
+  std::printf("%s", log.str().c_str());
+}
+
+TEST(Testbench, PaperRegressionSubsetPasses) {
+  const std::string out = temp_dir("paper");
+  tb::RegressionOptions o = options(kVectors, out);
+  o.tests = "track1_start00,track3_start05,track5_start10";
+  o.jobs = 2;
+  std::ostringstream log;
+  const tb::RegressionSummary s = tb::run_regression(o, log);
+  EXPECT_TRUE(s.pass) << log.str();
+  EXPECT_EQ(s.transactions, 60u);
+  // Every latency is the generated FSM's count (2358 at paper).
+  EXPECT_NE(slurp(out + "/cosim.txt").find("|      2358|    2358.0|      2358|"), std::string::npos) << slurp(out + "/cosim.txt");
+}
+
+// Random initial values (--x-initial unique) under five seeds: the same outputs and the same
+// cycles as the zero-initialised run, transaction by transaction.
+TEST(Testbench, XSeedsGiveIdenticalResults) {
+  tb::RegressionOptions o = options(kVectorsCi, temp_dir("x_ref"));
+  o.tests = "2";
+  o.transactions = 5;
+  std::ostringstream log;
+  ASSERT_TRUE(tb::run_regression(o, log).pass) << log.str();
+  const std::string reference = slurp(o.out + "/transactions.csv");
+  for (std::uint64_t seed : {1u, 7u, 42u, 1234u, 987654321u}) {
+    o.x_seed = seed;
+    o.out = temp_dir("x_" + std::to_string(seed));
+    const tb::RegressionSummary s = tb::run_regression(o, log);
+    EXPECT_TRUE(s.pass) << "seed " << seed << "\n" << log.str();
+    EXPECT_EQ(slurp(o.out + "/transactions.csv"), reference) << "seed " << seed;
+  }
+}
+
+// A direct environment on the ci model with the transactions of one recorded file.
+struct Direct {
+  Direct() : model(vl::load_accel_model(vl::accel_plugin_path("ci"))), clock(*model) {
+    file = vectors::load_transactions(kVectorsCi + "/track2_start00.txt");
+    kp = kernel_params(file.params, model->info().P);
+  }
+  tb::AccelTransaction item(std::size_t i, std::uint64_t id) const {
+    tb::AccelTransaction t;
+    t.id = id;
+    t.source = "track2_start00#" + std::to_string(i);
+    t.kp = std::make_shared<const hls::KernelParams>(kp);
+    t.in = kernel_input(kp, file.transactions.at(i).in);
+    t.golden = file.transactions.at(i).out;
+    return t;
+  }
+  std::unique_ptr<vl::AccelModel> model;
+  tb::AccelClock clock;
+  vectors::TransactionFile file;
+  hls::KernelParams kp;
+};
+
+TEST(Testbench, ResetInTheMiddleOfATransactionThenACleanOne) {
+  Direct d;
+  {
+    uvm::ReportServer reports(nullptr);
+    tb::AccelEnvironment env(*d.model, d.clock, reports, d.kp, {});
+    env.submit(d.item(0, 0));
+    env.reset_phase(4);
+    // Halfway through the rollouts (the transaction takes 420 cycles at ci).
+    ASSERT_FALSE(env.run_cycles(200));
+    EXPECT_FALSE(d.model->pins().ap_idle);
+    EXPECT_EQ(reports.count(uvm::Severity::error), 0u);
+  }
+  d.model->reset(3);  // reset mid-transaction
+  EXPECT_TRUE(d.model->pins().ap_idle);
+  EXPECT_FALSE(d.model->pins().ap_done);
+  uvm::ReportServer reports(nullptr);
+  tb::AccelEnvironment env(*d.model, d.clock, reports, d.kp, {});
+  for (std::uint64_t i = 0; i < 3; ++i) env.submit(d.item(i + 1, i));
+  env.reset_phase(0);  // no further reset: the one above must have been enough
+  env.run_phase(100000);
+  env.check_phase();
+  EXPECT_EQ(reports.exit_status(), 0) << reports.summary() << (reports.messages().empty() ? "" : reports.messages()[0].text);
+  EXPECT_EQ(env.exact().matched(), 3u);
+  EXPECT_EQ(env.golden().matched(), 3u);
+}
+
+// Back to back (ap_start held high across ap_ready) and with idle gaps: correct results, and
+// the interval is the latency + 1 (the ap_done cycle back to idle) + the gap.
+TEST(Testbench, BackToBackAndGappedStarts) {
+  Direct d;
+  uvm::ReportServer reports(nullptr);
+  tb::AccelEnvironment env(*d.model, d.clock, reports, d.kp, {});
+  const unsigned gaps[] = {0, 0, 0, 5, 1, 17, 0};
+  for (std::uint64_t i = 0; i < std::size(gaps); ++i) env.submit(d.item(i, i), gaps[i]);
+  env.reset_phase(4);
+  env.run_phase(100000);
+  env.check_phase();
+  ASSERT_EQ(reports.exit_status(), 0) << (reports.messages().empty() ? "" : reports.messages()[0].text);
+  ASSERT_EQ(env.completed().size(), std::size(gaps));
+  const auto latency = static_cast<std::uint64_t>(d.model->info().cycles);
+  for (std::size_t i = 1; i < std::size(gaps); ++i) {
+    ASSERT_TRUE(env.completed()[i].interval.has_value());
+    EXPECT_EQ(*env.completed()[i].interval, latency + 1 + gaps[i]) << "transaction " << i;
+  }
+  EXPECT_EQ(env.exact().matched(), std::size(gaps));
+}
+
+// The scoreboard catches a wrong expected value and names the field, both values and the cycle.
+TEST(Testbench, ScoreboardReportsAWrongOutput) {
+  Direct d;
+  uvm::ReportServer reports(nullptr);
+  tb::AccelEnvironment env(*d.model, d.clock, reports, d.kp, {});
+  tb::AccelTransaction t = d.item(3, 0);
+  t.golden->u0(1) += 5.0;  // the golden reference now disagrees beyond the tolerance (1.26 at ci)
+  env.submit(t);
+  env.reset_phase(4);
+  env.run_phase(100000);
+  env.check_phase();
+  EXPECT_EQ(env.exact().matched(), 1u);  // bit-exact against the C simulation still
+  ASSERT_TRUE(env.golden().first_mismatch().has_value());
+  const std::string text = uvm::describe(*env.golden().first_mismatch());
+  EXPECT_NE(text.find("u0_accel"), std::string::npos) << text;
+  EXPECT_NE(text.find("exceeds the tolerance"), std::string::npos) << text;
+  EXPECT_EQ(reports.exit_status(), 1);
+}
+
+// A watchdog below the design's latency: the transaction fails, named, instead of hanging.
+TEST(Testbench, WatchdogFailsATransactionThatTakesTooLong) {
+  tb::RegressionOptions o = options(kVectorsCi, temp_dir("watchdog"));
+  o.tests = "1";
+  o.transactions = 2;
+  o.watchdog = 100;
+  std::ostringstream log;
+  const tb::RegressionSummary s = tb::run_regression(o, log);
+  EXPECT_FALSE(s.pass);
+  EXPECT_NE(log.str().find("no ap_done within 100 cycles"), std::string::npos) << log.str();
+  EXPECT_NE(slurp(o.out + "/junit.xml").find("<failure"), std::string::npos);
+}
+
+// A trace window of one transaction: the file holds only that window, with the FSM phase and the
+// four stage signals named.
+TEST(Testbench, TraceWindowNamesTheStages) {
+  tb::RegressionOptions o = options(kVectorsCi, temp_dir("trace"));
+  o.tests = "1";
+  o.transactions = 2;
+  o.trace = o.out + "/t1.vcd";
+  o.trace_from = 430;  // the second transaction: 4 reset cycles + 421 for the first
+  o.trace_to = 860;
+  std::ostringstream log;
+  ASSERT_TRUE(tb::run_regression(o, log).pass) << log.str();
+  const std::string vcd = slurp(o.trace);
+  ASSERT_FALSE(vcd.empty());
+  for (const char* name : {" phase_name ", " stage1_noise ", " stage2_rollout ", " stage3_weight ", " stage4_update ",
+                           " ap_start ", " ap_done ", " state "})
+    EXPECT_NE(vcd.find(name), std::string::npos) << name;
+  // Times are 2 * cycle: nothing before the window, nothing after it.
+  EXPECT_NE(vcd.find("\n#860\n"), std::string::npos);
+  EXPECT_EQ(vcd.find("\n#858\n"), std::string::npos);
+  EXPECT_EQ(vcd.find("\n#1722\n"), std::string::npos);
+}
+
+TEST(Testbench, BadSelectionsAreErrors) {
+  std::ostringstream log;
+  tb::RegressionOptions o = options(kVectorsCi, temp_dir("bad"));
+  o.tests = "track9_start00";
+  EXPECT_THROW(tb::run_regression(o, log), std::runtime_error);
+  o.tests = "all";
+  o.design = "paper";  // K=512 against the ci vectors
+  EXPECT_THROW(tb::run_regression(o, log), std::runtime_error);
+  o.design = "/nonexistent/plugin.so";
+  EXPECT_THROW(tb::run_regression(o, log), std::runtime_error);
+  EXPECT_FALSE(fs::exists(fs::path(o.out) / "cosim.txt"));  // nothing written on bad input
+}
+
+}  // namespace
