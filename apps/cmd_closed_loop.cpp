@@ -24,7 +24,7 @@ void register_closed_loop(CLI::App& app) {
   o->params.add_to(*cmd);
   cmd->add_option("--track", o->track, "track CSV file")->required();
   cmd->add_option("--start", o->start, "start point 0..10")->check(CLI::Range(0, 10))->capture_default_str();
-  cmd->add_option("--controller", o->controller, "golden, csim (fixed-point kernel) or csim-double")->capture_default_str();
+  cmd->add_option("--controller", o->controller, "golden, csim (fixed-point kernel), csim-double, rtl (the Verilated accelerator) or rtl:<design or plugin .so>")->capture_default_str();
   cmd->add_option("--kernel", o->kernel, "csim format knob, e.g. state=12 (state, control, cost, weight, cordic)");
   cmd->add_option("--json", o->json, "write the result (with the driven path) as JSON");
   cmd->add_option("--plot", o->plot, "write an SVG of the track and the driven path");

@@ -1,5 +1,7 @@
 #include "run_support.hpp"
 
+#include "rtl_controller.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <stdexcept>
@@ -81,7 +83,15 @@ ControllerFactory controller_factory(const std::string& name, const hls::FormatK
     return [fmt](const Params& p) -> std::unique_ptr<Controller> {
       return std::make_unique<CsimController>(p, 4, CsimController::Arithmetic::kDouble, fmt);
     };
-  throw std::invalid_argument("unknown controller '" + name + "' (available: golden, csim, csim-double)");
+  // The Verilated accelerator: the generated design has the default formats.
+  if (name == "rtl" || name.starts_with("rtl:")) {
+    if (!(knobs == hls::FormatKnobs{}))
+      throw std::invalid_argument("controller 'rtl': the generated design has the default formats; --kernel does not apply");
+    const std::string design = name == "rtl" ? "auto" : name.substr(4);
+    return [design](const Params& p) -> std::unique_ptr<Controller> { return std::make_unique<tb::RtlController>(p, design); };
+  }
+  throw std::invalid_argument("unknown controller '" + name +
+                              "' (available: golden, csim, csim-double, rtl, rtl:<design or plugin .so>)");
 }
 
 nlohmann::json to_json(const ClosedLoopResult& r, bool with_path) {

@@ -1,31 +1,66 @@
 #!/usr/bin/env bash
-# The long tier: what does not fit in CI's 20 minutes. Set-up, build, then
-#   - the golden and the fixed-point (csim) closed-loop experiments over all 55 tests,
-#   - the full precision sweep (every point's closed loop on all 55 tests: ~2 hours on 2 cores),
-#   - the golden benchmark.
-# Writes a Markdown summary beside the reports in $OUT (default build/nightly).
+# The long tier: what does not fit in CI's 20 minutes (ci/test.sh). Set-up, build, then
+#   - the full RTL regression (all 55 x 20 recorded transactions), and again under five X seeds
+#     (random initial values: the cycle-by-cycle results must be identical to the unseeded run),
+#   - the closed-loop experiment over all 55 tests with golden, csim and the RTL in the loop
+#     side by side (cycles per step, latency at 200 MHz; about 25 minutes for the rtl row),
+#   - the mutation run (ci/mutation.sh), the sanitizer build (ci/sanitize.sh), fuzzing
+#     (ci/fuzz.sh), the precision sweep and the benchmarks.
+# Writes a Markdown summary with the tables and links into $OUT (default build/nightly).
+# SKIP="mutation fuzz precision" leaves parts out.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ci/setup.sh
 BUILD_DIR=${BUILD_DIR:-build}
 OUT=${OUT:-$BUILD_DIR/nightly}
 MPPI="$BUILD_DIR/apps/mppi"
+SKIP=${SKIP:-}
 mkdir -p "$OUT"
 start=$(date +%s)
+declare -A wall
+skip() { [[ " $SKIP " == *" $1 "* ]]; }
+timed() {  # timed NAME command...: runs it, records its wall time, keeps going on failure
+  local name=$1; shift
+  local t0; t0=$(date +%s)
+  if "$@"; then status[$name]=pass; else status[$name]=FAIL; fi
+  wall[$name]=$(( $(date +%s) - t0 ))
+}
+declare -A status
 
-"$MPPI" experiment --profile paper --controller golden --min-success 0.95 --out "$OUT/golden" | tee "$OUT/golden.txt"
-"$MPPI" experiment --profile paper --controller csim --min-success 0.95 --out "$OUT/csim" | tee "$OUT/csim.txt"
-"$MPPI" precision --profile paper --tests "${PRECISION_TESTS:-55}" --out "$OUT/precision" | tee "$OUT/precision.txt"
-"$MPPI" bench --json "$OUT/bench.json" | tee "$OUT/bench.txt"
+timed regress "$MPPI" regress --jobs 2 --out "$OUT/regress" --trace-on-fail -q > "$OUT/regress.txt" 2>&1
+for seed in 1 7 42 1234 987654321; do
+  timed "x_seed_$seed" "$MPPI" regress --jobs 2 --seed "$seed" --out "$OUT/regress_seed$seed" -q > "$OUT/regress_seed$seed.txt" 2>&1
+  if ! cmp -s "$OUT/regress/transactions.csv" "$OUT/regress_seed$seed/transactions.csv"; then
+    status["x_seed_$seed"]="FAIL (results differ from the unseeded run)"
+  fi
+done
+timed experiment "$MPPI" experiment --profile paper --controller golden,csim,rtl --min-success 0.95 \
+  --out "$OUT/experiment" > "$OUT/experiment.txt" 2> "$OUT/experiment.log"
+skip mutation || timed mutation env MUTATION_OUT="$OUT/mutation" ci/mutation.sh > "$OUT/mutation.txt" 2>&1
+skip sanitize || timed sanitize ci/sanitize.sh > "$OUT/sanitize.txt" 2>&1
+skip fuzz || timed fuzz ci/fuzz.sh > "$OUT/fuzz.txt" 2>&1
+skip precision || timed precision "$MPPI" precision --profile paper --tests "${PRECISION_TESTS:-55}" --out "$OUT/precision" > "$OUT/precision.txt" 2>&1
+timed bench "$MPPI" bench --json "$OUT/bench.json" > "$OUT/bench.txt" 2>&1
+timed rtl_bench "$MPPI" rtl-bench --repeat 5 > "$OUT/rtl_bench.txt" 2>&1
 
 {
   echo "# mppi-rtl nightly, $(date -u +%Y-%m-%d) ($(git rev-parse --short HEAD))"
   echo
-  echo "## Closed loop, golden"; grep '^|' "$OUT/golden.txt"; echo
-  echo "## Closed loop, csim (fixed-point kernel)"; grep '^|' "$OUT/csim.txt"; grep '^counters' "$OUT/csim.txt" || true; echo
-  echo "## Precision sweep ([plot](precision/precision.svg), [json](precision/precision.json))"; grep -v '^  \[' "$OUT/precision.txt"; echo
-  echo "## Golden benchmark"; cat "$OUT/bench.txt"; echo
-  echo "Plots: golden/track*_golden.svg, csim/track*_csim.svg. Wall time: $(( $(date +%s) - start )) s."
+  echo "| part | status | wall (s) |"; echo "|---|---|---|"
+  for k in "${!wall[@]}"; do echo "| $k | ${status[$k]} | ${wall[$k]} |"; done | sort
+  echo
+  echo "## RTL regression ([junit](regress/junit.xml), [csv](regress/transactions.csv), [coverage](regress/coverage.txt))"
+  echo '```'; grep -v '^\[' "$OUT/regress.txt" || true; echo '```'
+  echo "## Closed loop: golden, csim, rtl ([plots](experiment/))"; grep '^|' "$OUT/experiment.txt" || true; echo
+  if [[ -f "$OUT/mutation/summary.md" ]]; then echo "## Mutation ([table](mutation/summary.md))"; grep -i 'kill\|surviv' "$OUT/mutation/summary.md" | head -20 || true; echo; fi
+  echo "## Sanitizers"; echo '```'; tail -n 5 "$OUT/sanitize.txt" 2>/dev/null || echo skipped; echo '```'
+  echo "## Fuzzing"; echo '```'; tail -n 8 "$OUT/fuzz.txt" 2>/dev/null || echo skipped; echo '```'
+  echo "## Simulation speed"; echo '```'; tail -n 1 "$OUT/rtl_bench.txt"; echo '```'
+  echo "## Precision sweep ([plot](precision/precision.svg))"; echo '```'; grep -v '^  \[' "$OUT/precision.txt" 2>/dev/null | tail -n 20 || echo skipped; echo '```'
+  echo "## Golden benchmark"; echo '```'; cat "$OUT/bench.txt"; echo '```'
+  echo
+  echo "Wall time: $(( $(date +%s) - start )) s."
 } > "$OUT/summary.md.tmp"
 mv "$OUT/summary.md.tmp" "$OUT/summary.md"
 echo "nightly: summary in $OUT/summary.md"
+for k in "${!status[@]}"; do [[ ${status[$k]} == pass ]] || { echo "nightly: $k: ${status[$k]}"; exit 1; }; done

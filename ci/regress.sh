@@ -1,16 +1,19 @@
 #!/usr/bin/env bash
-# The main job: set-up if needed, build, then the regression and its report.
-# Until the RTL exists: the recorded transactions through the fixed-point kernel (C simulation)
-# against golden within the documented tolerance, then the golden closed-loop experiment over
-# all 55 tests (5 tracks x 11 start points) at profile `paper`, with the paper-style table, JSON
-# and one plot per track.
+# The main job: set-up if needed, build, then the RTL regression and its report:
+#   1. the recorded transactions through the C simulation against golden (csim-check);
+#   2. every recorded transaction (55 tests x 20 at profile paper) through the Verilated
+#      accelerator (mppi regress): bit-exact against the C simulation, within the documented
+#      tolerance of golden, latency checked against the generated FSM; the Vitis-cosim-style
+#      cycle table, per-transaction CSV, JUnit XML and functional coverage in $OUT.
+# Extra arguments go to mppi regress (e.g. --shard 0/4, --tests track2, --trace-on-fail, --seed 7).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ci/setup.sh
 BUILD_DIR=${BUILD_DIR:-build}
 OUT=${OUT:-$BUILD_DIR/regress}
+JOBS=${JOBS:-$(nproc)}
 mkdir -p "$OUT"
+start=$(date +%s)
 "$BUILD_DIR/apps/mppi" csim-check --profile "${PROFILE:-paper}" | tee "$OUT/csim_check.txt"
-"$BUILD_DIR/apps/mppi" experiment --profile "${PROFILE:-paper}" --controller golden \
-  --min-success 0.95 --out "$OUT" "$@" | tee "$OUT/experiment_golden.txt"
-echo "regress: report in $OUT (csim_check.txt, experiment_golden.txt, experiment_golden.json, track*_golden.svg)"
+"$BUILD_DIR/apps/mppi" regress --jobs "$JOBS" --out "$OUT" --trace-on-fail "$@" | tee "$OUT/regress.txt"
+echo "regress: wall time $(( $(date +%s) - start )) s; reports in $OUT (regress.txt, cosim.txt, transactions.csv, junit.xml, coverage.txt/json)"

@@ -36,6 +36,7 @@ struct FormatKnobs {
   int cost_f = 8;
   int weight_f = 12;   // weight, weight sum; the update sums get weight_f + 6
   int cordic = 8;      // CORDIC iterations; ln and exp iteration counts follow control_f, weight_f
+  friend bool operator==(const FormatKnobs&, const FormatKnobs&) = default;
 };
 
 // A generous precision point (about 2^-16 everywhere): at it the kernel's algorithm is checked

@@ -127,6 +127,18 @@ endforeach()
 if(verilator_FOUND)
   mppi_test(test_rtl_accel SOURCES test_rtl_accel.cpp LIBS mppi_csim mppi_accel_loader)
   mppi_test(test_testbench SOURCES test_testbench.cpp LIBS mppi_testbench)
+  # The command line end to end: every recorded transaction at paper (about 15 s on 2 cores), and
+  # the RTL in the closed loop for one lap at paper (1346 steps, each checked bit-exact against the
+  # C simulation by the controller's scoreboard; about 30 s).
+  add_test(NAME Regress.PaperAllRecorded
+           COMMAND mppi regress --jobs 2 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/regress_paper)
+  set_tests_properties(Regress.PaperAllRecorded PROPERTIES PROCESSORS 2)
+  add_test(NAME Regress.CiRecorded
+           COMMAND mppi regress --vectors ${PROJECT_SOURCE_DIR}/vectors/transactions_ci --quiet
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/regress_ci)
+  add_test(NAME ClosedLoop.RtlInTheLoop
+           COMMAND mppi closed-loop --track ${PROJECT_SOURCE_DIR}/vectors/tracks/track1.csv --controller rtl)
+  set_tests_properties(ClosedLoop.RtlInTheLoop PROPERTIES PASS_REGULAR_EXPRESSION "\\(rtl\\): success")
 endif()
 mppi_test(test_latency_model SOURCES test_latency_model.cpp LIBS mppi_rtl_gen)
 include(bad_input.cmake)
