@@ -89,7 +89,8 @@ set(_plugin_deps ${CMAKE_CURRENT_SOURCE_DIR}/build_accel_plugin.sh ${CMAKE_CURRE
     ${CMAKE_CURRENT_SOURCE_DIR}/accel_model.hpp ${CMAKE_CURRENT_SOURCE_DIR}/model_harness.hpp)
 set(_plugins "")
 set(_designs "")
-foreach(tag IN ITEMS ci paper external)
+# external first: with -DMPPI_RTL_DIR, "auto" (regress, --controller rtl) picks the foreign Verilog.
+foreach(tag IN ITEMS external ci paper)
   if(tag STREQUAL "external")
     if(NOT MPPI_RTL_DIR)
       continue()
