@@ -12,6 +12,7 @@ add_library(mppi_testbench
   testbench/accel_environment.cpp
   testbench/regression.cpp
   testbench/rtl_controller.cpp
+  testbench/random_transactions.cpp
 )
 target_include_directories(mppi_testbench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/testbench)
 target_link_libraries(mppi_testbench PUBLIC mppi_csim mppi_uvm_lite mppi_accel_loader OpenMP::OpenMP_CXX Threads::Threads)
@@ -30,6 +31,7 @@ add_executable(mppi
   cmd_csim_check.cpp
   cmd_rtl_gen.cpp
   cmd_regress.cpp
+  cmd_mutate.cpp
   cmd_rtl_bench.cpp
 )
 target_link_libraries(mppi PRIVATE mppi_testbench mppi_golden mppi_vectors mppi_csim mppi_rtl_gen CLI11::CLI11 nlohmann_json::nlohmann_json)

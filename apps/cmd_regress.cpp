@@ -15,6 +15,7 @@ void register_regress(CLI::App& app) {
     tb::RegressionOptions r;
     std::string shard = "0/1";
     std::uint64_t seed = 0;
+    std::string random_profile = "paper";
   };
   auto o = std::make_shared<Opts>();
   o->r.vectors = std::string(MPPI_VECTORS_DIR) + "/transactions";
@@ -24,7 +25,12 @@ void register_regress(CLI::App& app) {
                                             "simulation, within tolerance of golden; cycle table and reports");
   cmd->add_option("--design", o->r.design, "built design (" + designs + ") or a model plugin .so")->capture_default_str();
   cmd->add_option("--vectors", o->r.vectors, "directory of recorded transaction files")->capture_default_str();
-  cmd->add_option("--tests", o->r.tests, "all, a count (the first N files), or test names (e.g. track1_start00,track2)")
+  cmd->add_option("--tests", o->r.tests, "all, none, a count (the first N files), or test names (e.g. track1_start00,track2)")
+      ->capture_default_str();
+  cmd->add_option("--random", o->r.random_tests, "also run this many generated tests of 20 constrained-random transactions")
+      ->capture_default_str();
+  cmd->add_option("--random-seed", o->r.random_seed, "seed of the first generated test")->capture_default_str();
+  cmd->add_option("--random-profile", o->random_profile, "parameters of generated tests when --tests none")
       ->capture_default_str();
   cmd->add_option("--shard", o->shard, "run only shard I of N (file i goes to shard i mod N)")->capture_default_str();
   cmd->add_option("--transactions", o->r.transactions, "per file, 0 = all")->capture_default_str();
@@ -43,6 +49,7 @@ void register_regress(CLI::App& app) {
   cmd->add_flag("--quiet,-q", o->r.quiet, "no per-test progress lines");
   cmd->callback([o, seed] {
     parse_shard(o->shard, o->r.shard, o->r.shards);
+    o->r.random_params = profile(o->random_profile);
     if (seed->count()) o->r.x_seed = o->seed;
     const tb::RegressionSummary s = tb::run_regression(o->r, std::cout);
     if (!s.pass) throw std::runtime_error("regress: " + std::to_string(s.failed) + " of " + std::to_string(s.transactions) +

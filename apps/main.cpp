@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   mppi::cli::register_csim_check(app);
   mppi::cli::register_rtl_gen(app);
   mppi::cli::register_regress(app);
+  mppi::cli::register_mutate(app);
   mppi::cli::register_rtl_bench(app);
   try {
     app.parse(argc, argv);

@@ -133,6 +133,10 @@ if(verilator_FOUND)
   add_test(NAME Regress.PaperAllRecorded
            COMMAND mppi regress --jobs 2 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/regress_paper)
   set_tests_properties(Regress.PaperAllRecorded PROPERTIES PROCESSORS 2)
+  add_test(NAME Regress.PaperRandom
+           COMMAND mppi regress --tests none --random 10 --random-seed 101 --jobs 2 --quiet
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/regress_random)
+  set_tests_properties(Regress.PaperRandom PROPERTIES PROCESSORS 2)
   add_test(NAME Regress.CiRecorded
            COMMAND mppi regress --vectors ${PROJECT_SOURCE_DIR}/vectors/transactions_ci --quiet
                    --out ${CMAKE_CURRENT_BINARY_DIR}/regress_ci)

@@ -4,6 +4,7 @@
 // and the failures it must report (a wrong expected value, a watchdog).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -12,6 +13,7 @@
 
 #include "accel_environment.hpp"
 #include "csim_controller.hpp"
+#include "random_transactions.hpp"
 #include "regression.hpp"
 #include "transaction_file.hpp"
 
@@ -209,6 +211,28 @@ TEST(Testbench, TraceWindowNamesTheStages) {
   EXPECT_NE(vcd.find("\n#860\n"), std::string::npos);
   EXPECT_EQ(vcd.find("\n#858\n"), std::string::npos);
   EXPECT_EQ(vcd.find("\n#1722\n"), std::string::npos);
+}
+
+// The generator: deterministic, half of it inside the golden tolerance's domain, and it reaches
+// the corners the recorded steps miss (checked on the coverage it produces).
+TEST(Testbench, RandomTransactionsCloseTheCoverage) {
+  const Params p = profile("ci");
+  const tb::RandomTransactions a = tb::random_transactions(p, 40, 5), b = tb::random_transactions(p, 40, 5);
+  ASSERT_EQ(a.file.transactions.size(), 40u);
+  EXPECT_EQ(a.file.transactions[7].in.x0, b.file.transactions[7].in.x0);
+  EXPECT_EQ(std::count(a.in_domain.begin(), a.in_domain.end(), true), 20);
+  tb::RegressionOptions o = options(kVectorsCi, temp_dir("random"));
+  o.tests = "none";
+  o.random_tests = 6;
+  o.random_params = p;
+  o.jobs = 2;
+  std::ostringstream log;
+  const tb::RegressionSummary s = tb::run_regression(o, log);
+  EXPECT_TRUE(s.pass) << log.str();
+  EXPECT_EQ(s.transactions, 120u);
+  const std::string cov = slurp(o.out + "/coverage.txt");
+  for (const char* bin : {"at_min [-1, -1]: 0", "at_max [1, 1]: 0", "over_50pct [257, 512]: 0"})
+    EXPECT_EQ(cov.find(bin), std::string::npos) << bin << " not hit:\n" << cov;
 }
 
 TEST(Testbench, BadSelectionsAreErrors) {

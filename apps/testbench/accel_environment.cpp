@@ -80,7 +80,7 @@ void AccelEnvironment::submit(const AccelTransaction& t, unsigned gap) {
   items_[t.id] = t;
   items_[t.id].kp = kp_;
   csim_[t.id] = std::move(csim);
-  records_[t.id] = {t.id, t.source, {}, false, {}, {}};
+  records_[t.id] = {t.id, t.source, {}, false, golden_applies(e), {}, {}};
   ctrl_.request(t.id, gap);
 }
 

@@ -58,6 +58,7 @@ struct TransactionRecord {
   std::string source;
   uvm::TxnTiming timing;
   bool completed = false;
+  bool golden_checked = false;         // the golden check applied (golden_applies)
   std::vector<std::int64_t> coverage;  // MppiCoverage::values
   StepOutput rtl;                      // the RTL's outputs in physical units
 };

@@ -52,6 +52,7 @@ AccelTransaction expected_by_csim(const AccelTransaction& t, hls::KernelOutput* 
   e.j_min = o.j_min;
   e.weight_sum = o.weight_sum;
   e.health = o.health;
+  for (std::uint64_t c : o.saturation.count) e.csim_saturations += c;
   if (out) *out = std::move(o);
   return e;
 }

@@ -22,6 +22,7 @@ struct AccelTransaction : uvm::SequenceItem {
   std::shared_ptr<const hls::KernelParams> kp;
   hls::KernelInput in;
   std::optional<StepOutput> golden;  // the recorded golden outputs, when there are some
+  std::uint64_t csim_saturations = 0;  // saturation events in the C simulation (expected item)
 
   // Outputs, raw and sign-extended from their port widths.
   std::vector<int64_t> u_out;  // 2N

@@ -22,8 +22,10 @@ std::string note(double golden, double rtl, double tol) {
 
 }  // namespace
 
+bool golden_applies(const AccelTransaction& expected) { return expected.golden && expected.csim_saturations == 0; }
+
 std::optional<uvm::Mismatch> GoldenCheck::operator()(const AccelTransaction& expected, const AccelTransaction& actual) const {
-  if (!expected.golden) return std::nullopt;
+  if (!golden_applies(expected)) return std::nullopt;
   const StepOutput& g = *expected.golden;
   const StepOutput r = actual.output_value();
   const auto fields = actual.fields();  // u_out, u0_steer, u0_accel, j_min, ...

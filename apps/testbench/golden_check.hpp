@@ -12,10 +12,15 @@
 
 namespace mppi::tb {
 
+// Whether the golden check applies to an expected item (see operator() below).
+bool golden_applies(const AccelTransaction& expected);
+
 class GoldenCheck {
  public:
   explicit GoldenCheck(const hls::KernelParams& kp) : tol_(kernel_tolerance(kp)) {}
-  // `expected` carries the golden outputs; nullopt when within tolerance or there are none.
+  // `expected` carries the golden outputs; nullopt when within tolerance, or when the check does
+  // not apply: no golden outputs, or a saturating transaction (the tolerance is derived for
+  // values inside their formats; golden has no formats).
   std::optional<uvm::Mismatch> operator()(const AccelTransaction& expected, const AccelTransaction& actual) const;
   const Tolerance& tolerance() const { return tol_; }
 

@@ -20,6 +20,7 @@
 #include "csim_controller.hpp"
 #include "report_server.hpp"
 #include "test.hpp"
+#include "random_transactions.hpp"
 #include "transaction_file.hpp"
 
 namespace mppi::tb {
@@ -40,8 +41,8 @@ struct TraceWindow {
 class FileTest final : public uvm::Test {
  public:
   FileTest(const std::string& name, uvm::ReportServer& reports, const RegressionOptions& o, const std::string& design,
-           const vectors::TransactionFile& file, std::optional<TraceWindow> trace)
-      : uvm::Test(name, reports), o_(o), design_(design), file_(file), trace_(std::move(trace)) {}
+           const vectors::TransactionFile& file, const std::vector<bool>& golden_domain, std::optional<TraceWindow> trace)
+      : uvm::Test(name, reports), o_(o), design_(design), file_(file), domain_(golden_domain), trace_(std::move(trace)) {}
 
   void build() override {
     std::vector<std::string> args;
@@ -61,7 +62,7 @@ class FileTest final : public uvm::Test {
       t.source = name() + "#" + std::to_string(i);
       t.kp = std::make_shared<const hls::KernelParams>(kp);
       t.in = kernel_input(kp, file_.transactions[i].in);
-      t.golden = file_.transactions[i].out;
+      if (domain_.empty() || domain_[i]) t.golden = file_.transactions[i].out;
       env_->submit(t, o_.gap);
     }
     csim_seconds = seconds_since(t0);
@@ -85,6 +86,7 @@ class FileTest final : public uvm::Test {
   const RegressionOptions& o_;
   std::string design_;
   const vectors::TransactionFile& file_;
+  const std::vector<bool>& domain_;  // per transaction: golden outputs apply; empty: all
   std::optional<TraceWindow> trace_;
   std::unique_ptr<vl::AccelModel> model_;
   std::unique_ptr<AccelClock> clock_;
@@ -105,12 +107,20 @@ struct FileResult {
 
 std::string stem_of(const std::string& path) { return fs::path(path).stem().string(); }
 
-FileResult run_file(const RegressionOptions& o, const std::string& design, const std::string& path, std::optional<TraceWindow> trace) {
-  const vectors::TransactionFile file = vectors::load_transactions(path);
+// A test: a recorded file, or a generated one, loaded before anything runs.
+struct TestInput {
+  std::string name;
+  vectors::TransactionFile file;
+  std::vector<bool> golden_domain;  // per transaction; empty: all (recorded steps)
+};
+
+FileResult run_file(const RegressionOptions& o, const std::string& design, const TestInput& input,
+                    std::optional<TraceWindow> trace) {
+  const vectors::TransactionFile& file = input.file;
   FileResult r;
-  r.name = stem_of(path);
+  r.name = input.name;
   uvm::ReportServer reports(nullptr);  // messages go to the reports, not interleaved on stderr
-  FileTest test(r.name, reports, o, design, file, std::move(trace));
+  FileTest test(r.name, reports, o, design, file, input.golden_domain, std::move(trace));
   test.run();
   r.errors = reports.count(uvm::Severity::error) + reports.count(uvm::Severity::fatal);
   r.messages = reports.messages();
@@ -257,19 +267,30 @@ RegressionSummary run_regression(const RegressionOptions& o, std::ostream& out) 
   if (o.shards < 1 || o.shard < 0 || o.shard >= o.shards)
     throw std::runtime_error("--shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards) + ": out of range");
   if (o.jobs < 1) throw std::runtime_error("--jobs must be at least 1");
-  std::vector<std::string> selected = select_tests(o.vectors, o.tests), paths;
-  for (std::size_t i = 0; i < selected.size(); ++i)
-    if (static_cast<int>(i % static_cast<std::size_t>(o.shards)) == o.shard) paths.push_back(selected[i]);
-  if (paths.empty()) throw std::runtime_error("shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards) + " has no tests");
-  // Bad input fails here, before any simulation or report: every file must load, and the design.
-  Params params;
-  for (std::size_t i = 0; i < paths.size(); ++i) {
-    const vectors::TransactionFile f = vectors::load_transactions(paths[i]);
-    if (i == 0) params = f.params;
-    if (f.params.K != params.K || f.params.N != params.N)
-      throw std::runtime_error(paths[i] + ": K=" + std::to_string(f.params.K) + " N=" + std::to_string(f.params.N) +
-                               ", but " + paths[0] + " has K=" + std::to_string(params.K) + " N=" + std::to_string(params.N));
+  // Every test loaded (and so checked) before any simulation or report: bad input fails here.
+  std::vector<TestInput> all;
+  if (o.tests != "none")
+    for (const std::string& path : select_tests(o.vectors, o.tests)) all.push_back({stem_of(path), vectors::load_transactions(path), {}});
+  if (o.random_tests > 0) {
+    // At the recorded vectors' parameters (the design's), or the profile the design was made for.
+    const Params rp = all.empty() ? o.random_params : all.front().file.params;
+    for (int j = 0; j < o.random_tests; ++j) {
+      const std::uint64_t seed = o.random_seed + static_cast<std::uint64_t>(j);
+      RandomTransactions r = random_transactions(rp, 20, seed);
+      all.push_back({"random_s" + std::to_string(seed), std::move(r.file), std::move(r.in_domain)});
+    }
   }
+  if (all.empty()) throw std::runtime_error("--tests none and no --random tests: nothing to run");
+  std::vector<TestInput> tests;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (static_cast<int>(i % static_cast<std::size_t>(o.shards)) == o.shard) tests.push_back(std::move(all[i]));
+  if (tests.empty()) throw std::runtime_error("shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards) + " has no tests");
+  const Params params = tests.front().file.params;
+  for (const TestInput& t : tests)
+    if (t.file.params.K != params.K || t.file.params.N != params.N)
+      throw std::runtime_error(t.name + ": K=" + std::to_string(t.file.params.K) + " N=" + std::to_string(t.file.params.N) +
+                               ", but " + tests.front().name + " has K=" + std::to_string(params.K) + " N=" +
+                               std::to_string(params.N));
   const std::string design = o.design == "auto" ? design_for(params.K, params.N) : o.design;
   const vl::AccelInfo info = vl::load_accel_model(vl::accel_plugin_path(design))->info();
   if (info.K && (info.K != params.K || info.N != params.N))
@@ -278,22 +299,23 @@ RegressionSummary run_regression(const RegressionOptions& o, std::ostream& out) 
                              std::to_string(params.K) + " N=" + std::to_string(params.N));
   const double clock_mhz = 200.0;
 
-  out << "regress: " << paths.size() << " test(s) from " << o.vectors << " on design '" << info.design << "'";
+  out << "regress: " << tests.size() << " test(s) from " << (o.tests == "none" ? std::string("the generator") : o.vectors)
+      << (o.random_tests > 0 && o.tests != "none" ? " and the generator" : "") << " on design '" << info.design << "'";
   if (info.K) out << " (K=" << info.K << " N=" << info.N << " P=" << info.P << ", generated FSM " << info.cycles << " cycles)";
   out << ", " << o.jobs << " job(s)";
   if (o.x_seed) out << ", X seed " << *o.x_seed;
   out << "\n" << std::flush;
 
-  std::vector<FileResult> results(paths.size());
+  std::vector<FileResult> results(tests.size());
   std::atomic<std::size_t> next{0}, finished{0};
   std::mutex print;
   std::string first_failure;
   auto worker = [&] {
     if (o.jobs > 1) omp_set_num_threads(1);  // the workers are the parallelism
-    for (std::size_t i; (i = next++) < paths.size();) {
+    for (std::size_t i; (i = next++) < tests.size();) {
       std::optional<TraceWindow> trace;
       if (!o.trace.empty() && i == 0) trace = TraceWindow{o.trace, o.trace_from, o.trace_to};
-      FileResult r = run_file(o, design, paths[i], trace);
+      FileResult r = run_file(o, design, tests[i], trace);
       if (r.errors && o.trace_on_fail) {
         // Rerun the file with a window around its first failing transaction: the same inputs
         // and a fresh model make the rerun cycle-identical.
@@ -309,7 +331,7 @@ RegressionSummary run_regression(const RegressionOptions& o, std::ostream& out) 
         const std::string file =
             (fs::path(o.out) / (r.name + "_fail" + (info.fst ? ".fst" : ".vcd"))).string();
         fs::create_directories(o.out);
-        FileResult again = run_file(o, design, paths[i], TraceWindow{file, from, to});
+        FileResult again = run_file(o, design, tests[i], TraceWindow{file, from, to});
         r.trace = file + " (cycles " + std::to_string(from) + ".." + std::to_string(to) + ")";
       }
       const std::size_t done = ++finished;
@@ -319,7 +341,7 @@ RegressionSummary run_regression(const RegressionOptions& o, std::ostream& out) 
         const std::lock_guard<std::mutex> lock(print);
         char line[256];
         std::snprintf(line, sizeof line, "[%3zu/%zu] %-16s %2zu/%zu pass  %8llu cycles  %6.1f kcycles/s  (%.0f s)\n", done,
-                      paths.size(), r.name.c_str(), pass, r.records.size(), static_cast<unsigned long long>(r.cycles),
+                      tests.size(), r.name.c_str(), pass, r.records.size(), static_cast<unsigned long long>(r.cycles),
                       r.sim_seconds > 0 ? r.cycles / r.sim_seconds / 1e3 : 0.0, seconds_since(t0));
         out << line;
         if (r.errors) out << "          first error: " << first_error(r, std::nullopt) << "\n";
@@ -330,7 +352,7 @@ RegressionSummary run_regression(const RegressionOptions& o, std::ostream& out) 
     }
   };
   std::vector<std::thread> pool;
-  for (int j = 1; j < std::min<int>(o.jobs, static_cast<int>(paths.size())); ++j) pool.emplace_back(worker);
+  for (int j = 1; j < std::min<int>(o.jobs, static_cast<int>(tests.size())); ++j) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
 
@@ -394,6 +416,11 @@ RegressionSummary run_regression(const RegressionOptions& o, std::ostream& out) 
                 s.passed, s.transactions, s.files, s.pass ? "PASS" : "FAIL", static_cast<unsigned long long>(s.cycles),
                 s.sim_seconds > 0 ? s.cycles / s.sim_seconds / 1e3 : 0.0, s.csim_seconds, s.sim_seconds, s.wall_seconds);
   out << line;
+  std::size_t golden_checked = 0;
+  for (const auto& f : results)
+    for (const auto& t : f.records) golden_checked += t.golden_checked;
+  out << "regress: golden tolerance checked on " << golden_checked << " of " << s.transactions
+      << " (not applicable: no golden outputs, or saturation in the fixed-point formats)\n";
   out << "regress: functional coverage " << coverage.collector().coverage() << "% ("
       << (coverage.collector().goals_met() ? "all goals met" : "goals not all met") << "), see " << (dir / "coverage.txt").string() << "\n";
   if (!first_failure.empty()) out << "regress: first failure: " << first_failure << "\n";

@@ -12,13 +12,18 @@
 #include <string>
 #include <vector>
 
+#include "params.hpp"
+
 namespace mppi::tb {
 
 struct RegressionOptions {
   std::string design = "auto";   // a built design (vl::accel_plugin_path), a plugin file, or auto:
                                  // the built design with the vectors' K and N
   std::string vectors;           // directory of transaction files
-  std::string tests = "all";     // "all", a count (the first N files) or names/stems, comma-separated
+  std::string tests = "all";     // "all", "none", a count (the first N files) or names, comma-separated
+  int random_tests = 0;          // also this many generated tests of 20 (random_transactions.hpp)
+  std::uint64_t random_seed = 1; // the first generated test's seed (then +1 each)
+  Params random_params;          // their parameters when no recorded test is selected
   int shard = 0, shards = 1;     // file i (in name order, after --tests) runs in shard i mod shards
   int transactions = 0;          // per file, 0: all
   int jobs = 1;                  // worker threads
