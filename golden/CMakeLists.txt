@@ -2,6 +2,7 @@
 add_library(mppi_golden
   params.cpp
   atomic_file.cpp
+  text_input.cpp
   noise.cpp
   filters.cpp
   mppi_solver.cpp

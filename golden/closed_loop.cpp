@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "dynamics.hpp"
 #include "reference.hpp"
@@ -15,6 +16,8 @@ namespace {
 // standing), far enough ahead for one plant step at any sane speed.
 constexpr int kProgressBehind = 8;
 constexpr int kProgressWindow = 72;
+// Steps of one closed loop at most: 10^7 is over two days of simulated time at dt = 0.02 s.
+constexpr double kMaxSteps = 1e7;
 
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
@@ -40,6 +43,15 @@ ClosedLoopResult run_closed_loop(Controller& controller, const Track& track, int
   long long progress = 0;  // waypoints advanced since the start
   const int n = track.size();
   const double t_max = opt.time_factor * track.length() / p.v_ref;
+  // A tiny dt or v_ref would make the lap limit astronomically many steps: refuse, rather than run
+  // (as good as hang) until the step counter overflows.
+  const double steps_allowed = opt.max_steps > 0 ? std::min<double>(opt.max_steps, t_max / p.dt) : t_max / p.dt;
+  if (!(steps_allowed <= kMaxSteps)) {
+    char why[160];
+    std::snprintf(why, sizeof why, "closed loop: a lap limit of %.3g s at dt = %.3g s is over %.0e steps "
+                  "(parameter 'dt' or 'v_ref' too small)", t_max, p.dt, kMaxSteps);
+    throw std::invalid_argument(why);
+  }
   ControlSeq u = ControlSeq::Zero(p.N, 2);
   std::vector<double> compute_ms;
   double xte_sum = 0.0;

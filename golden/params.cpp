@@ -1,11 +1,14 @@
 #include "params.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
+#include <cstdio>
 #include <functional>
-#include <sstream>
+#include <limits>
 #include <stdexcept>
+
+#include "text_input.hpp"
 
 namespace mppi {
 namespace {
@@ -22,7 +25,7 @@ double parse_double(const std::string& key, const std::string& text) {
   double v = 0.0;
   const auto res = std::from_chars(t.data(), t.data() + t.size(), v);
   if (res.ec != std::errc() || res.ptr != t.data() + t.size() || !std::isfinite(v))
-    throw std::invalid_argument("parameter '" + key + "': not a finite number: '" + t + "'");
+    throw std::invalid_argument("parameter '" + key + "': not a finite number: " + quoted_excerpt(t));
   return v;
 }
 
@@ -31,19 +34,33 @@ long long parse_int(const std::string& key, const std::string& text) {
   long long v = 0;
   const auto res = std::from_chars(t.data(), t.data() + t.size(), v);
   if (res.ec != std::errc() || res.ptr != t.data() + t.size())
-    throw std::invalid_argument("parameter '" + key + "': not an integer: '" + t + "'");
+    throw std::invalid_argument("parameter '" + key + "': not an integer: " + quoted_excerpt(t));
   return v;
+}
+
+// parse_int narrowed to the field's type: a value that does not fit is an error, never a
+// silent wrap (K=4294967360 must not become K=64).
+template <class Int>
+Int parse_int_as(const std::string& key, const std::string& text) {
+  const long long v = parse_int(key, text);
+  if (v < std::numeric_limits<Int>::min() || v > std::numeric_limits<Int>::max())
+    throw std::invalid_argument("parameter '" + key + "': " + std::to_string(v) + " is out of range [" +
+                                std::to_string(std::numeric_limits<Int>::min()) + ", " +
+                                std::to_string(std::numeric_limits<Int>::max()) + "]");
+  return static_cast<Int>(v);
 }
 
 template <std::size_t M>
 std::array<double, M> parse_vec(const std::string& key, const std::string& text) {
+  // Split by hand: std::getline drops a trailing empty item, which would accept "1,2,3,4,".
   std::vector<std::string> items;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) items.push_back(item);
+  std::size_t from = 0;
+  for (std::size_t comma; (comma = text.find(',', from)) != std::string::npos; from = comma + 1)
+    items.push_back(text.substr(from, comma - from));
+  items.push_back(text.substr(from));
   if (items.size() != M)
     throw std::invalid_argument("parameter '" + key + "': expected " + std::to_string(M) +
-                                " comma-separated numbers, got '" + text + "'");
+                                " comma-separated numbers, got " + quoted_excerpt(text));
   std::array<double, M> out{};
   for (std::size_t i = 0; i < M; ++i) out[i] = parse_double(key, items[i]);
   return out;
@@ -73,7 +90,7 @@ struct Field {
 };
 
 #define MPPI_INT_FIELD(f)                                                                  \
-  Field{#f, [](Params& p, const std::string& v) { p.f = static_cast<decltype(p.f)>(parse_int(#f, v)); }, \
+  Field{#f, [](Params& p, const std::string& v) { p.f = parse_int_as<decltype(p.f)>(#f, v); }, \
         [](const Params& p) { return std::to_string(p.f); }}
 #define MPPI_DBL_FIELD(f)                                                              \
   Field{#f, [](Params& p, const std::string& v) { p.f = parse_double(#f, v); }, \
@@ -102,7 +119,7 @@ const std::vector<Field>& fields() {
               const std::string t = trim(v);
               if (t == "gamma") p.control_cost = ControlCost::kReferenceGamma;
               else if (t == "R") p.control_cost = ControlCost::kPaperR;
-              else throw std::invalid_argument("parameter 'control_cost': expected gamma or R, got '" + t + "'");
+              else throw std::invalid_argument("parameter 'control_cost': expected gamma or R, got " + quoted_excerpt(t));
             },
             [](const Params& p) { return to_string(p.control_cost); }},
       Field{"smoothing",
@@ -111,7 +128,7 @@ const std::vector<Field>& fields() {
               if (t == "none") p.smoothing = Smoothing::kNone;
               else if (t == "ma") p.smoothing = Smoothing::kMovingAverage;
               else if (t == "sg") p.smoothing = Smoothing::kSavitzkyGolay;
-              else throw std::invalid_argument("parameter 'smoothing': expected none, ma or sg, got '" + t + "'");
+              else throw std::invalid_argument("parameter 'smoothing': expected none, ma or sg, got " + quoted_excerpt(t));
             },
             [](const Params& p) { return to_string(p.smoothing); }},
       MPPI_INT_FIELD(smoothing_window),
@@ -130,6 +147,8 @@ const std::vector<Field>& fields() {
   return table;
 }
 
+constexpr long long kMaxSamples = 1LL << 24;
+
 void require(bool ok, const char* field, const std::string& why) {
   if (!ok) throw std::invalid_argument(std::string("parameter '") + field + "': " + why);
 }
@@ -141,7 +160,19 @@ double Params::sigma(int i) const { return std::sqrt(sigma_var[static_cast<std::
 void Params::validate() const {
   require(K >= 1 && K <= (1 << 20), "K", "must be in [1, 2^20], got " + std::to_string(K));
   require(N >= 1 && N <= 1024, "N", "must be in [1, 1024], got " + std::to_string(N));
-  require(dt > 0, "dt", "must be positive");
+  // Each control step holds K x N noise samples; beyond this the run exhausts memory or never ends.
+  require(static_cast<long long>(K) * N <= kMaxSamples, "K",
+          "K * N = " + std::to_string(static_cast<long long>(K) * N) + " exceeds " + std::to_string(kMaxSamples) +
+              " samples per step");
+  // The text parsers only admit finite numbers; this catches values set in code.
+  const double scalars[] = {dt, wheelbase, steer_max, accel_max, lambda, alpha, exp_clamp, v_ref};
+  const char* scalar_names[] = {"dt", "wheelbase", "steer_max", "accel_max", "lambda", "alpha", "exp_clamp", "v_ref"};
+  for (std::size_t i = 0; i < std::size(scalars); ++i) require(std::isfinite(scalars[i]), scalar_names[i], "must be finite");
+  for (double v : sigma_var) require(std::isfinite(v), "sigma_var", "must be finite");
+  for (double v : Q) require(std::isfinite(v), "Q", "must be finite");
+  for (double v : Qf) require(std::isfinite(v), "Qf", "must be finite");
+  for (double v : R) require(std::isfinite(v), "R", "must be finite");
+  require(dt > 0 && dt <= 1, "dt", "must be in (0, 1] s, got " + fmt(dt));
   require(wheelbase > 0, "wheelbase", "must be positive");
   require(steer_max > 0 && steer_max < 1.5, "steer_max", "must be in (0, 1.5) rad");
   require(accel_max > 0, "accel_max", "must be positive");
@@ -173,7 +204,7 @@ Params profile(const std::string& name) {
     p.N = 8;
     return p;
   }
-  throw std::invalid_argument("unknown profile '" + name + "' (known: paper, large, ci)");
+  throw std::invalid_argument("unknown profile " + quoted_excerpt(name) + " (known: paper, large, ci)");
 }
 
 std::vector<std::string> profile_names() { return {"paper", "large", "ci"}; }
@@ -181,7 +212,7 @@ std::vector<std::string> profile_names() { return {"paper", "large", "ci"}; }
 void apply_override(Params& p, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos)
-    throw std::invalid_argument("parameter override '" + assignment + "': expected key=value");
+    throw std::invalid_argument("parameter override " + quoted_excerpt(assignment) + ": expected key=value");
   const std::string key = trim(assignment.substr(0, eq));
   const std::string value = assignment.substr(eq + 1);
   for (const Field& f : fields()) {
@@ -190,22 +221,33 @@ void apply_override(Params& p, const std::string& assignment) {
       return;
     }
   }
-  throw std::invalid_argument("unknown parameter '" + key + "'");
+  throw std::invalid_argument("unknown parameter " + quoted_excerpt(key));
 }
 
 void apply_override_file(Params& p, const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path + ": cannot open parameter file");
-  std::string line;
+  constexpr std::size_t kMaxBytes = 1 << 20;  // a parameter file is a few dozen lines
+  const TextRead file = read_text_file(path, kMaxBytes);
+  if (!file.error.empty()) throw std::invalid_argument(path + ": " + file.error + " (parameter file)");
+  const std::string& text = file.text;
   int lineno = 0;
-  while (std::getline(in, line)) {
+  for (std::size_t pos = 0; pos < text.size();) {
+    const std::size_t end = std::min(text.find('\n', pos), text.size());
+    const std::string line = text.substr(pos, end - pos);
+    pos = end + 1;
     ++lineno;
+    const std::string where = path + ":" + std::to_string(lineno) + ": ";
+    for (const unsigned char c : line)
+      if (c != '\t' && c != '\r' && (c < 0x20 || c > 0x7E)) {
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "0x%02x", static_cast<unsigned>(c));
+        throw std::invalid_argument(where + "non-text byte " + hex + " (not a parameter file?)");
+      }
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#') continue;
     try {
       apply_override(p, t);
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(path + ":" + std::to_string(lineno) + ": " + e.what());
+      throw std::invalid_argument(where + e.what());
     }
   }
 }

@@ -21,8 +21,8 @@ enum class Smoothing {
 
 struct Params {
   // Sizes.
-  int K = 512;  // sampled trajectories
-  int N = 16;   // horizon steps
+  int K = 512;  // sampled trajectories, at most 2^20
+  int N = 16;   // horizon steps, at most 1024; K * N at most 2^24 (memory and time per step)
 
   // Vehicle (kinematic bicycle, REFERENCE.md section 2).
   double dt = 0.04;

@@ -4,17 +4,14 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <limits>
 #include <stdexcept>
 #include <string_view>
-#include <system_error>
 
 #include "atomic_file.hpp"
+#include "text_input.hpp"
 
 namespace mppi {
 namespace {
@@ -26,7 +23,7 @@ constexpr double kMaxAbsValue = 1e6;  // a 1000 km track means wrong units or a 
 constexpr int kMinWaypoints = 16;     // below this a "track" is a polygon, not a centreline
 constexpr double kSpacingLow = 0.5;   // allowed segment length, as a fraction of the median
 constexpr double kSpacingHigh = 2.0;
-constexpr std::uintmax_t kMaxFileBytes = 256u << 20;  // 256 MiB: millions of rows, still bounded memory
+constexpr std::size_t kMaxFileBytes = 256u << 20;  // 256 MiB: millions of rows, still bounded memory
 
 void require_nonempty(const Track& track, const char* what) {
   if (track.wp.empty()) throw std::invalid_argument(std::string(what) + ": track has no waypoints");
@@ -145,21 +142,12 @@ double cross_track_error(const Track& track, double x, double y, int near, int h
 }
 
 Track load_track(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) fail(path, 0, "cannot open: is a directory");
-  // The whole file is read into memory; a real track is well under a megabyte.
-  const auto size = std::filesystem::file_size(path, ec);
-  if (!ec && size > kMaxFileBytes) fail(path, 0, "file too large (" + std::to_string(size) + " bytes)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, 0, "cannot open");
-  std::string text;
-  try {  // libstdc++ reports some read failures (EIO, EISDIR) by throwing from the stream buffer
-    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  } catch (const std::exception& e) {
-    fail(path, 0, std::string("read error: ") + e.what());
-  }
-  if (in.bad()) fail(path, 0, "read error");
+  const TextRead file = read_text_file(path, kMaxFileBytes);
+  if (!file.error.empty()) fail(path, 0, file.error);
+  return parse_track(file.text, path);
+}
 
+Track parse_track(std::string_view text, const std::string& path) {
   Track track;
   track.name = std::filesystem::path(path).stem().string();
   std::vector<long> row_line;  // source line of each waypoint, for spacing errors
@@ -205,9 +193,9 @@ Track load_track(const std::string& path) {
       double v = 0.0;
       const auto res = std::from_chars(f.data(), f.data() + f.size(), v);
       if (res.ec == std::errc::result_out_of_range)
-        fail(path, line_no, "value '" + std::string(f) + "' in column " + kColumnNames[col] + " out of range");
+        fail(path, line_no, "value " + quoted_excerpt(f) + " in column " + kColumnNames[col] + " out of range");
       if (f.empty() || res.ec != std::errc() || res.ptr != f.data() + f.size())
-        fail(path, line_no, "non-numeric field '" + std::string(f) + "' in column " + kColumnNames[col]);
+        fail(path, line_no, "non-numeric field " + quoted_excerpt(f) + " in column " + kColumnNames[col]);
       const std::string why = check_value(col, v);
       if (!why.empty()) fail(path, line_no, why);
       w[col] = v;
@@ -247,6 +235,10 @@ Track load_track(const std::string& path) {
 }
 
 void save_track(const Track& track, const std::string& path, const std::vector<std::string>& comments) {
+  write_file_atomic(path, format_track(track, comments));
+}
+
+std::string format_track(const Track& track, const std::vector<std::string>& comments) {
   require_nonempty(track, "save_track");
   std::string out;
   out.reserve(64 * track.wp.size() + 256);
@@ -271,7 +263,7 @@ void save_track(const Track& track, const std::string& path, const std::vector<s
     }
     out += '\n';
   }
-  write_file_atomic(path, out);
+  return out;
 }
 
 }  // namespace mppi

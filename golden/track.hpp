@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "types.hpp"
@@ -38,7 +39,12 @@ double cross_track_error(const Track& track, double x, double y, int near, int h
 // Track CSV: '#' comment lines (the first "# mppi-track 1"), a header "x,y,yaw,v_ref", rows.
 // load_track throws std::runtime_error naming the file and line on malformed input.
 Track load_track(const std::string& path);
+// The same parser on text in memory (fuzzing, tests); `path` names the source in errors and
+// gives the track its name (the file stem).
+Track parse_track(std::string_view text, const std::string& path);
 void save_track(const Track& track, const std::string& path, const std::vector<std::string>& comments = {});
+// The text save_track writes (it throws std::invalid_argument on a value load_track would refuse).
+std::string format_track(const Track& track, const std::vector<std::string>& comments = {});
 
 // Smooth random closed track (star-shaped polar curve r(theta) with random harmonics, so it never
 // self-intersects), resampled every `spacing` m, radius of curvature >= min_radius everywhere.

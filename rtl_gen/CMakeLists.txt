@@ -29,6 +29,7 @@ add_library(mppi_rtl_gen
   verilator_ports.cpp
   emit_datapaths.cpp
   accelerator.cpp
+  mutation.cpp
 )
 target_include_directories(mppi_rtl_gen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mppi_rtl_gen PUBLIC mppi_hls PRIVATE nlohmann_json::nlohmann_json)

@@ -1,20 +1,34 @@
 #include "transaction_file.hpp"
 
 #include "atomic_file.hpp"
+#include "text_input.hpp"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 namespace mppi::vectors {
 namespace {
 
 // Values beyond this are not physical for any field of the format; treat as corruption.
 constexpr double kMaxMagnitude = 1e9;
+// A recorded file is about 40 KB; the bound only keeps a wrong path (a device, a huge file)
+// from exhausting memory.
+constexpr std::size_t kMaxFileBytes = 256u << 20;
+
+// The parameter keys in the order to_assignments writes them.
+const std::vector<std::string>& parameter_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& a : to_assignments(Params{})) out.push_back(a.substr(0, a.find('=')));
+    return out;
+  }();
+  return names;
+}
 
 std::string fmt(double v) {
   char buf[32];
@@ -22,24 +36,27 @@ std::string fmt(double v) {
   return std::string(buf, res.ptr);
 }
 
-// Reads a file line by line and turns every problem into "<path>:<line>: <reason>".
+// Splits text into lines and turns every problem into "<path>:<line>: <reason>".
 class LineReader {
  public:
-  explicit LineReader(const std::string& path) : path_(path), in_(path, std::ios::binary) {
-    if (!in_) throw std::runtime_error(path + ": cannot open transaction file");
-  }
+  LineReader(std::string_view text, const std::string& path) : path_(path), text_(text) {}
 
-  // The next non-blank line split into words; false at end of file.
+  // The next non-blank line split into words; false at end of text.
   bool next(std::vector<std::string>& words) {
-    std::string line;
-    while (std::getline(in_, line)) {
+    while (pos_ < text_.size()) {
+      const std::size_t end = std::min(text_.find('\n', pos_), text_.size());
+      const std::string_view line = text_.substr(pos_, end - pos_);
+      pos_ = end + 1;
       ++lineno_;
       for (unsigned char c : line)
         if (c != '\t' && c != '\r' && (c < 0x20 || c > 0x7E)) fail("non-text byte in the file");
       words.clear();
-      std::istringstream ss(line);
-      std::string w;
-      while (ss >> w) words.push_back(w);
+      std::size_t at = 0;
+      while ((at = line.find_first_not_of(" \t\r", at)) != std::string_view::npos) {
+        const std::size_t stop = std::min(line.find_first_of(" \t\r", at), line.size());
+        words.emplace_back(line.substr(at, stop - at));
+        at = stop;
+      }
       if (!words.empty()) return true;
     }
     return false;
@@ -48,7 +65,7 @@ class LineReader {
   std::vector<std::string> expect(const std::string& key, std::size_t values) {
     std::vector<std::string> w;
     if (!next(w)) fail("unexpected end of file, expected '" + key + "'");
-    if (w[0] != key) fail("expected '" + key + "', found '" + w[0] + "'");
+    if (w[0] != key) fail("expected '" + key + "', found " + quoted_excerpt(w[0]));
     if (w.size() - 1 != values)
       fail("'" + key + "' has " + std::to_string(w.size() - 1) + " values, expected " + std::to_string(values));
     return w;
@@ -57,10 +74,12 @@ class LineReader {
   double number(const std::string& key, const std::string& text) {
     double v = 0.0;
     const auto res = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (res.ec == std::errc::result_out_of_range && res.ptr == text.data() + text.size())
+      fail("'" + key + "': value out of range: " + quoted_excerpt(text));
     if (res.ec != std::errc() || res.ptr != text.data() + text.size())
-      fail("'" + key + "': not a number: '" + text + "'");
-    if (!std::isfinite(v)) fail("'" + key + "': non-finite value '" + text + "'");
-    if (std::fabs(v) > kMaxMagnitude) fail("'" + key + "': value out of range: " + text);
+      fail("'" + key + "': not a number: " + quoted_excerpt(text));
+    if (!std::isfinite(v)) fail("'" + key + "': non-finite value " + quoted_excerpt(text));
+    if (std::fabs(v) > kMaxMagnitude) fail("'" + key + "': value out of range: " + quoted_excerpt(text));
     return v;
   }
 
@@ -68,7 +87,7 @@ class LineReader {
     long long v = 0;
     const auto res = std::from_chars(text.data(), text.data() + text.size(), v);
     if (res.ec != std::errc() || res.ptr != text.data() + text.size())
-      fail("'" + key + "': not an integer: '" + text + "'");
+      fail("'" + key + "': not an integer: " + quoted_excerpt(text));
     if (v < lo || v > hi) fail("'" + key + "': " + text + " out of range [" + std::to_string(lo) + ", " +
                                std::to_string(hi) + "]");
     return v;
@@ -84,13 +103,15 @@ class LineReader {
 
   double scalar(const std::string& key) { return number(key, expect(key, 1)[1]); }
 
+  // An error before any line (empty text) is reported at line 1, where the header belongs.
   [[noreturn]] void fail(const std::string& why) const {
-    throw std::runtime_error(path_ + ":" + std::to_string(lineno_) + ": " + why);
+    throw std::runtime_error(path_ + ":" + std::to_string(std::max(lineno_, 1)) + ": " + why);
   }
 
  private:
   std::string path_;
-  std::ifstream in_;
+  std::string_view text_;
+  std::size_t pos_ = 0;
   int lineno_ = 0;
 };
 
@@ -105,12 +126,18 @@ void put(std::ostream& os, const std::string& key, const Matrix& m) {
 }  // namespace
 
 TransactionFile load_transactions(const std::string& path) {
-  LineReader rd(path);
+  const TextRead file = read_text_file(path, kMaxFileBytes);
+  if (!file.error.empty()) throw std::runtime_error(path + ": " + file.error + " (transaction file)");
+  return parse_transactions(file.text, path);
+}
+
+TransactionFile parse_transactions(std::string_view text, const std::string& path) {
+  LineReader rd(text, path);
   TransactionFile f;
   std::vector<std::string> w;
   if (!rd.next(w) || w[0] != "mppi-vectors") rd.fail("not an mppi-vectors file (first line must be 'mppi-vectors 1')");
   if (w.size() != 2 || w[1] != std::to_string(kFormatVersion))
-    rd.fail("unsupported format version '" + (w.size() > 1 ? w[1] : std::string()) + "', this reader knows " +
+    rd.fail("unsupported format version " + quoted_excerpt(w.size() > 1 ? w[1] : std::string()) + ", this reader knows " +
             std::to_string(kFormatVersion));
   f.profile = rd.expect("profile", 1)[1];
   try {
@@ -118,7 +145,10 @@ TransactionFile load_transactions(const std::string& path) {
   } catch (const std::invalid_argument& e) {
     rd.fail(e.what());
   }
-  // Parameter lines until "test".
+  // Parameter lines until "test": every parameter once, in the fixed order, so a file can
+  // neither fall back silently on a profile default nor set a value twice.
+  const std::vector<std::string>& names = parameter_names();
+  std::size_t next_name = 0;
   for (;;) {
     if (!rd.next(w)) rd.fail("unexpected end of file in the parameter block");
     if (w[0] != "param") break;
@@ -128,13 +158,21 @@ TransactionFile load_transactions(const std::string& path) {
     } catch (const std::invalid_argument& e) {
       rd.fail(e.what());
     }
+    const std::string key = w[1].substr(0, w[1].find('='));
+    const auto at = static_cast<std::size_t>(std::find(names.begin(), names.end(), key) - names.begin());
+    if (at > next_name) rd.fail("missing parameter '" + names[next_name] + "' before '" + key + "'");
+    if (at < next_name)
+      rd.fail("parameter '" + key + "' repeated or out of order" +
+              (next_name < names.size() ? ", expected '" + names[next_name] + "'" : std::string()));
+    ++next_name;
   }
+  if (next_name < names.size()) rd.fail("missing parameter '" + names[next_name] + "' before this line");
   try {
     f.params.validate();
   } catch (const std::invalid_argument& e) {
     rd.fail(e.what());
   }
-  if (w[0] != "test" || w.size() != 3) rd.fail("expected 'test <track> <start>'");
+  if (w[0] != "test" || w.size() != 3) rd.fail("expected 'test <track> <start>', found " + quoted_excerpt(w[0]));
   f.track = w[1];
   f.start = static_cast<int>(rd.integer("test", w[2], 0, 1000000));
   const long long count = rd.integer("transactions", rd.expect("transactions", 1)[1], 0, 1000000);
@@ -160,11 +198,15 @@ TransactionFile load_transactions(const std::string& path) {
     rd.expect("end", 0);
     f.transactions.push_back(std::move(t));
   }
-  if (rd.next(w)) rd.fail("unexpected content after the last transaction: '" + w[0] + "'");
+  if (rd.next(w)) rd.fail("unexpected content after the last transaction: " + quoted_excerpt(w[0]));
   return f;
 }
 
 void save_transactions(const TransactionFile& f, const std::string& path) {
+  write_file_atomic(path, format_transactions(f));
+}
+
+std::string format_transactions(const TransactionFile& f) {
   std::ostringstream os;
   os << "mppi-vectors " << kFormatVersion << '\n';
   os << "profile " << f.profile << '\n';
@@ -184,7 +226,7 @@ void save_transactions(const TransactionFile& f, const std::string& path) {
     os << "out_health " << fmt(t.out.health) << '\n';
     os << "end\n";
   }
-  write_file_atomic(path, os.str());
+  return os.str();
 }
 
 std::vector<std::string> list_transaction_files(const std::string& dir) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "controller.hpp"
@@ -21,9 +22,13 @@ struct TransactionFile {
 
 // Throws std::runtime_error "<path>:<line>: <reason>" on any malformed input.
 TransactionFile load_transactions(const std::string& path);
+// The same parser on text in memory (fuzzing, tests); `path` only names the source in errors.
+TransactionFile parse_transactions(std::string_view text, const std::string& path);
 
 // Writes atomically (a temporary beside the file, then rename).
 void save_transactions(const TransactionFile& file, const std::string& path);
+// The text save_transactions writes: parse_transactions of it gives `file` back exactly.
+std::string format_transactions(const TransactionFile& file);
 
 // The *.txt transaction files of a directory, sorted by name; throws if there are none.
 std::vector<std::string> list_transaction_files(const std::string& dir);
