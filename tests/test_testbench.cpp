@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -75,8 +76,8 @@ TEST(Testbench, PaperRegressionSubsetPasses) {
 
 // Random initial values (--x-initial unique) under five seeds: the same outputs and the same
 // cycles as the zero-initialised run, transaction by transaction.
-TEST(Testbench, XSeedsGiveIdenticalResults) {
-  tb::RegressionOptions o = options(kVectorsCi, temp_dir("x_ref"));
+void check_x_seeds(const std::string& vectors, const std::string& tag) {
+  tb::RegressionOptions o = options(vectors, temp_dir("x_ref_" + tag));
   o.tests = "2";
   o.transactions = 5;
   std::ostringstream log;
@@ -84,12 +85,24 @@ TEST(Testbench, XSeedsGiveIdenticalResults) {
   const std::string reference = slurp(o.out + "/transactions.csv");
   for (std::uint64_t seed : {1u, 7u, 42u, 1234u, 987654321u}) {
     o.x_seed = seed;
-    o.out = temp_dir("x_" + std::to_string(seed));
+    o.out = temp_dir("x_" + tag + std::to_string(seed));
     const tb::RegressionSummary s = tb::run_regression(o, log);
     EXPECT_TRUE(s.pass) << "seed " << seed << "\n" << log.str();
     EXPECT_EQ(slurp(o.out + "/transactions.csv"), reference) << "seed " << seed;
   }
 }
+// The seeds do reach the model: before reset, the output registers hold per-seed random values
+// (zero without a seed), so the identical results above are not identical by accident.
+TEST(Testbench, XSeedsRandomiseUninitialisedState) {
+  const auto plain = vl::load_accel_model(vl::accel_plugin_path("ci"));
+  EXPECT_EQ(plain->pins().j_min, 0u);
+  std::set<std::uint64_t> values;
+  for (std::uint64_t seed : {1u, 7u, 42u, 1234u, 987654321u})
+    values.insert(vl::load_accel_model(vl::accel_plugin_path("ci"), vl::x_random_args(seed))->pins().j_min);
+  EXPECT_GE(values.size(), 4u);
+}
+TEST(Testbench, XSeedsGiveIdenticalResultsCi) { check_x_seeds(kVectorsCi, "ci"); }
+TEST(Testbench, XSeedsGiveIdenticalResultsPaper) { check_x_seeds(kVectors, "paper"); }
 
 // A direct environment on the ci model with the transactions of one recorded file.
 struct Direct {
@@ -175,6 +188,8 @@ TEST(Testbench, ScoreboardReportsAWrongOutput) {
   const std::string text = uvm::describe(*env.golden().first_mismatch());
   EXPECT_NE(text.find("u0_accel"), std::string::npos) << text;
   EXPECT_NE(text.find("exceeds the tolerance"), std::string::npos) << text;
+  EXPECT_NE(text.find("rtl 0x"), std::string::npos) << text;  // both values in hex and real
+  EXPECT_NE(text.find("cycle "), std::string::npos) << text;
   EXPECT_EQ(reports.exit_status(), 1);
 }
 

@@ -13,9 +13,11 @@ std::uint64_t raw_of(double v, const uvm::FieldFormat& f) {
   return static_cast<std::uint64_t>(static_cast<int64_t>(std::llround(std::ldexp(v, f.frac_bits))));
 }
 
-std::string note(double golden, double rtl, double tol) {
-  char s[160];
-  std::snprintf(s, sizeof s, "golden %.9g, rtl %.9g: |difference| %.3g exceeds the tolerance %.3g", golden, rtl,
+std::string note(double golden, double rtl, double tol, std::uint64_t golden_raw, std::uint64_t rtl_raw,
+                 const uvm::FieldFormat& f) {
+  char s[256];
+  std::snprintf(s, sizeof s, "golden %s (%.9g), rtl %s (%.9g): |difference| %.3g exceeds the tolerance %.3g",
+                uvm::to_hex(golden_raw, f.width).c_str(), golden, uvm::to_hex(rtl_raw, f.width).c_str(), rtl,
                 std::fabs(rtl - golden), tol);
   return s;
 }
@@ -31,7 +33,8 @@ std::optional<uvm::Mismatch> GoldenCheck::operator()(const AccelTransaction& exp
   const auto fields = actual.fields();  // u_out, u0_steer, u0_accel, j_min, ...
   auto mismatch = [&](std::size_t field, std::size_t index, double gv, double rv, double tol) {
     const uvm::Field& f = fields[field];
-    return uvm::Mismatch{f.name, index, raw_of(gv, f.format), f.words[field == 0 ? index : 0], f.format, note(gv, rv, tol)};
+    const std::uint64_t g = raw_of(gv, f.format), a = f.words[field == 0 ? index : 0];
+    return uvm::Mismatch{f.name, index, g, a, f.format, note(gv, rv, tol, g, a, f.format)};
   };
   for (int t = 0; t < g.u_next.rows(); ++t)
     for (int i = 0; i < 2; ++i)
