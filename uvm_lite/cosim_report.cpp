@@ -8,7 +8,6 @@
 #include "atomic_file.hpp"
 
 namespace mppi::uvm {
-namespace {
 
 std::string xml_escape(const std::string& s) {
   std::string r;
@@ -23,6 +22,8 @@ std::string xml_escape(const std::string& s) {
   }
   return r;
 }
+
+namespace {
 
 std::string num(double v, int decimals) {
   char buf[32];

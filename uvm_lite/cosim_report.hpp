@@ -22,6 +22,9 @@ struct CycleStats {
 };
 CycleStats stats_of(const std::vector<std::uint64_t>& values);
 
+// Text for an XML attribute or element (& < > " escaped): for JUnit files written elsewhere too.
+std::string xml_escape(const std::string& s);
+
 class CosimReport {
  public:
   CosimReport(std::string design, double clock_mhz, std::vector<TxnTiming> timings,

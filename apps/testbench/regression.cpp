@@ -147,19 +147,7 @@ std::string first_error(const FileResult& f, std::optional<std::uint64_t> txn) {
   return "";
 }
 
-std::string xml_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
+using uvm::xml_escape;
 
 std::string junit(const std::vector<FileResult>& files, double clock_mhz) {
   std::ostringstream s;
