@@ -25,7 +25,9 @@ fi
 FUZZ_SECONDS=${FUZZ_SECONDS:-60}
 BUILD_DIR=${BUILD_DIR:-build-fuzz}
 CLANGXX=$(command -v clang++ || command -v clang++-14)
-if [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
+# A configure that failed half-way leaves a cache but no build system: start again.
+if [ ! -f "$BUILD_DIR/CMakeCache.txt" ] || [ ! -f "$BUILD_DIR/cmake_install.cmake" ]; then
+  rm -f "$BUILD_DIR/CMakeCache.txt"
   cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$CLANGXX" \
         -DMPPI_FUZZ=ON -DMPPI_BUILD_BENCH=OFF >/dev/null
 fi
