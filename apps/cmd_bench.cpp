@@ -4,6 +4,7 @@
 // noisy machine best.
 #include <omp.h>
 
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <sstream>
@@ -34,12 +35,19 @@ double time_once(MppiSolver& s, const StepInput& in, int calls) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / calls;
 }
 
-std::vector<int> parse_list(const std::string& s) {
+// "256,512": positive integers; anything else names the option.
+std::vector<int> parse_list(const std::string& option, const std::string& s) {
   std::vector<int> v;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) v.push_back(std::stoi(item));
-  return v;
+  for (std::size_t from = 0;;) {
+    const std::size_t comma = std::min(s.find(',', from), s.size());
+    int x = 0;
+    const auto r = std::from_chars(s.data() + from, s.data() + comma, x);
+    if (r.ec != std::errc() || r.ptr != s.data() + comma || x < 1)
+      throw std::invalid_argument(option + " '" + s + "': expected comma-separated positive integers");
+    v.push_back(x);
+    if (comma == s.size()) return v;
+    from = comma + 1;
+  }
 }
 
 }  // namespace
@@ -67,8 +75,8 @@ void register_bench(CLI::App& app) {
     std::printf("| %5s | %3s | %7s | %12s | %12s | %8s |\n", "K", "N", "threads", "scalar ms", "soa/omp ms",
                 "speed-up");
     std::printf("|-------|-----|---------|--------------|--------------|----------|\n");
-    for (int K : parse_list(o->ks))
-      for (int N : parse_list(o->ns)) {
+    for (int K : parse_list("--K", o->ks))
+      for (int N : parse_list("--N", o->ns)) {
         Params p = base;
         p.K = K;
         p.N = N;
@@ -79,7 +87,7 @@ void register_bench(CLI::App& app) {
         omp_set_num_threads(1);
         const double probe = time_once(scalar, in, 1);
         const int calls = std::max(1, static_cast<int>(o->min_ms / std::max(probe, 1e-3)));
-        for (int th : parse_list(o->threads)) {
+        for (int th : parse_list("--threads", o->threads)) {
           double best_scalar = 1e300, best_soa = 1e300;
           for (int r = 0; r < o->repeats; ++r) {
             best_scalar = std::min(best_scalar, time_once(scalar, in, calls));

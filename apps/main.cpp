@@ -21,7 +21,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help prints as CLI11 does; a usage error is one line like every other error.
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+    std::cerr << "mppi: error: " << e.what() << "\n";
+    return e.get_exit_code();
   } catch (const std::exception& e) {
     std::cerr << "mppi: error: " << e.what() << "\n";
     return 1;

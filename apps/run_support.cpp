@@ -3,6 +3,7 @@
 #include "rtl_controller.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <filesystem>
 #include <stdexcept>
 
@@ -41,7 +42,11 @@ std::vector<vectors::TransactionFile> load_recorded(const std::string& dir, cons
 
 int track_number(const std::string& name) {
   const auto pos = name.find_first_of("0123456789");
-  return pos == std::string::npos ? 0 : std::stoi(name.substr(pos));
+  if (pos == std::string::npos) return 0;
+  int n = 0;
+  const auto r = std::from_chars(name.data() + pos, name.data() + name.size(), n);
+  if (r.ec != std::errc()) throw std::invalid_argument("track name '" + name + "': number out of range");
+  return n;
 }
 
 int& knob(hls::FormatKnobs& k, const std::string& name) {

@@ -41,9 +41,19 @@ void write_if_changed(const std::filesystem::path& p, const std::string& text) {
       if (old.str() == text) return;
     }
   }
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + p.string());
+  // A temporary beside it, then rename: an interrupted run never leaves a truncated module.
+  const std::filesystem::path tmp = p.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw std::runtime_error("cannot write " + p.string());
+    }
+  }
+  std::filesystem::rename(tmp, p);
 }
 
 const std::vector<std::string>& datapath_names() {
