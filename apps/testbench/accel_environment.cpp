@@ -96,6 +96,15 @@ void AccelEnvironment::start(std::uint64_t id) {
   u_in_.load(u);
   xref_.load(xref);
   u_out_.clear_writes();
+  // on_start runs in the drive phase of the ap_start cycle: the counts are those of the idle time
+  // since the previous ap_done.
+  const std::array<std::uint64_t, 3> now{x0_port_.reads(), u_in_port_.reads(), xref_port_.reads()};
+  const char* names[] = {"x0", "u_in", "xref"};
+  for (int i = 0; i < 3; ++i)
+    if (now[i] != reads_at_done_[i])
+      reports_.error(std::string(names[i]) + "_port", std::to_string(now[i] - reads_at_done_[i]) + " read(s) of " +
+                                                          names[i] + " while no transaction was in progress", id);
+  reads_at_start_ = now;
   seed_.set(t.in.seed);
   step_.set(t.in.step);
 }
@@ -117,6 +126,16 @@ void AccelEnvironment::done(std::uint64_t id, std::uint64_t cycle) {
       reports_.error("u_out_port", "u_out[" + std::to_string(i) + "] written " + std::to_string(writes[i]) +
                                        " times (expected once)", id);
   u_out_.clear_writes();
+  // The inputs: each word read once.
+  const std::array<std::uint64_t, 3> now{x0_port_.reads(), u_in_port_.reads(), xref_port_.reads()};
+  const std::array<std::size_t, 3> depth{x0_.depth(), u_in_.depth(), xref_.depth()};
+  const char* names[] = {"x0", "u_in", "xref"};
+  for (int i = 0; i < 3; ++i)
+    if (now[i] - reads_at_start_[i] != depth[i])
+      reports_.error(std::string(names[i]) + "_port", std::to_string(now[i] - reads_at_start_[i]) + " reads of " +
+                                                          names[i] + " in the transaction (expected each of its " +
+                                                          std::to_string(depth[i]) + " words once)", id);
+  reads_at_done_ = now;
   // The scalars: valid in the ap_done cycle.
   auto scalar = [&](const auto& monitor, int w, bool is_signed) -> int64_t {
     const auto& c = monitor.captures();

@@ -6,6 +6,7 @@
 // coverage values.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -114,6 +115,9 @@ class AccelEnvironment : public uvm::Environment {
   std::map<std::uint64_t, AccelTransaction> items_;
   std::map<std::uint64_t, hls::KernelOutput> csim_;
   std::map<std::uint64_t, TransactionRecord> records_;
+  // Read counts of the three input ports at the last ap_start and the last ap_done: each word
+  // read exactly once per transaction, and nothing read while idle (rtl_gen/ACCELERATOR.md).
+  std::array<std::uint64_t, 3> reads_at_start_{}, reads_at_done_{};
 };
 
 }  // namespace mppi::tb

@@ -42,12 +42,19 @@ RandomTransactions random_transactions(const Params& p, int count, std::uint64_t
     const double lateral = (stress ? pick({0.5, 2.0, 6.0}) : pick({0.1, 0.5, 0.9})) * U(-1, 1);
     const double heading = (stress ? pick({0.2, 0.8}) : pick({0.02, 0.1})) * U(-1, 1);
     const double v_ref = stress ? std::max(0.0, v0 + U(-4, 4)) : U(0, v_domain);
+    // The reference curves (radius down to 12 m, as on the tracks), so each step's reference
+    // yaw differs from the next one's: a reference read from the wrong step must show.
+    const double curvature = pick({0.0, 1.0 / 40, 1.0 / 12}) * pick({-1.0, 1.0});
     in.xref.resize(p.N, 4);
+    double x = in.x0[0] - lateral * std::sin(in.x0[2] + heading), y = in.x0[1] + lateral * std::cos(in.x0[2] + heading);
+    double yaw = in.x0[2] + heading;
     for (int t = 0; t < p.N; ++t) {
-      const double s = v_ref * p.dt * (t + 1);
-      const double yaw = in.x0[2] + heading;
-      in.xref(t, 0) = in.x0[0] + s * std::cos(yaw) - lateral * std::sin(yaw);
-      in.xref(t, 1) = in.x0[1] + s * std::sin(yaw) + lateral * std::cos(yaw);
+      const double ds = v_ref * p.dt;
+      x += ds * std::cos(yaw + 0.5 * curvature * ds);
+      y += ds * std::sin(yaw + 0.5 * curvature * ds);
+      yaw += curvature * ds;
+      in.xref(t, 0) = x;
+      in.xref(t, 1) = y;
       in.xref(t, 2) = yaw;
       in.xref(t, 3) = v_ref;
     }
