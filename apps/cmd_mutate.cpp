@@ -2,6 +2,7 @@
 // ci/mutation.sh: out/m000/, out/m001/... (each the whole design with one line changed) and
 // out/mutants.tsv. Every mutant is linted with Verilator first; one that does not parse is
 // discarded (out/discarded.tsv) and replaced by another site of the same kind and stage.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -52,9 +53,9 @@ void register_mutate(CLI::App& app) {
   auto* cmd = app.add_subcommand("mutate", "mutants of a generated mppi_accel design (one changed line each) and their manifest");
   cmd->add_option("--rtl", o->rtl, "directory of the generated design (mppi_accel.v and its modules)")->required();
   cmd->add_option("--out", o->out, "output directory: m000/, m001/..., mutants.tsv");
-  cmd->add_option("--count", o->count, "number of mutants")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--count", o->count, "number of mutants")->check(CLI::Range(std::size_t{1}, std::size_t{100000}))->capture_default_str();
   cmd->add_option("--seed", o->seed, "selection seed (the same seed gives the same mutants)")->capture_default_str();
-  cmd->add_option("--select", o->select, "exactly these site signatures (see --list), instead of a seeded choice");
+  cmd->add_option("--select", o->select, "exactly these site signatures (see --list; a trailing * matches a prefix), instead of a seeded choice");
   cmd->add_flag("--list", o->list, "print every candidate site (signature, kind, stage, file:line, change) and stop");
   cmd->add_flag("--no-lint", o->no_lint, "do not lint the mutants with Verilator");
   cmd->callback([o] {
@@ -67,9 +68,12 @@ void register_mutate(CLI::App& app) {
     if (o->out.empty()) throw std::runtime_error("mutate: --out DIR is required (or --list)");
     const fs::path out(o->out);
     fs::create_directories(out);
-    // Stale mutants of an earlier run would be taken for this run's.
-    for (const auto& e : fs::directory_iterator(out))
-      if (e.is_directory() && e.path().filename().string().starts_with("m")) fs::remove_all(e.path());
+    // Stale mutants of an earlier run would be taken for this run's (only m<digits> is removed).
+    for (const auto& e : fs::directory_iterator(out)) {
+      const std::string n = e.path().filename().string();
+      if (e.is_directory() && n.size() > 1 && n[0] == 'm' && n.find_first_not_of("0123456789", 1) == std::string::npos)
+        fs::remove_all(e.path());
+    }
     const fs::path staging = out / "lint";
     const auto accept = [&](const rtl::MutationSite& s) {
       if (o->no_lint) return true;
@@ -80,13 +84,17 @@ void register_mutate(CLI::App& app) {
 
     rtl::MutantSelection sel;
     if (!o->select.empty()) {
-      std::map<std::string, const rtl::MutationSite*> by_sig;
-      for (const auto& s : sites) by_sig[s.signature] = &s;
       for (const auto& sig : o->select) {
-        const auto it = by_sig.find(sig);
-        if (it == by_sig.end()) throw std::runtime_error("mutate: no site with signature '" + sig + "' (see --list)");
-        if (!accept(*it->second)) throw std::runtime_error("mutate: " + sig + " does not lint (" + (staging / "lint.log").string() + ")");
-        sel.mutants.push_back(*it->second);
+        // A trailing '*' takes the first site with that prefix: top-level signatures end in a
+        // hash of their line, which a template edit changes.
+        const bool prefix = sig.ends_with("*");
+        const std::string key = prefix ? sig.substr(0, sig.size() - 1) : sig;
+        const auto it = std::find_if(sites.begin(), sites.end(), [&](const rtl::MutationSite& s) {
+          return prefix ? s.signature.starts_with(key) : s.signature == key;
+        });
+        if (it == sites.end()) throw std::runtime_error("mutate: no site with signature '" + sig + "' (see --list)");
+        if (!accept(*it)) throw std::runtime_error("mutate: " + sig + " does not lint (" + (staging / "lint.log").string() + ")");
+        sel.mutants.push_back(*it);
       }
     } else {
       sel = rtl::select_mutants(sites, o->count, o->seed, accept);

@@ -30,6 +30,9 @@ add_library(mppi_rtl_gen
   emit_datapaths.cpp
   accelerator.cpp
   mutation.cpp
+  mutation_text.cpp
+  mutation_datapath.cpp
+  mutation_top.cpp
 )
 target_include_directories(mppi_rtl_gen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mppi_rtl_gen PUBLIC mppi_hls PRIVATE nlohmann_json::nlohmann_json)

@@ -53,7 +53,10 @@ struct MutationSite {
   std::size_t line = 0;  // 1-based
   MutationKind kind{};
   int stage = 0;          // the kernel stage it belongs to: 1 noise, 2 rollout/cost, 3 weight, 4 tail/update
-  std::string signature;  // stable across runs and seeds: file:kind:target (mutation_equivalent.tsv's key)
+  // Stable across runs and seeds: file:kind:target, the target a node name plus the change
+  // (pipeline reads end in :early, :late or :dropped, so that a class of them can be globbed in
+  // mutation_equivalent.tsv) or, in mppi_accel.v, the change plus a hash of the original line.
+  std::string signature;
   std::string description;
   std::string mutated;    // the whole replacement line
 };

@@ -3,6 +3,7 @@
 // transaction, back-to-back and gapped ap_start, a trace window with the stage signals named,
 // and the failures it must report (a wrong expected value, a watchdog).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -27,7 +28,7 @@ const std::string kVectors = std::string(MPPI_VECTORS_DIR) + "/transactions";
 const std::string kVectorsCi = std::string(MPPI_VECTORS_DIR) + "/transactions_ci";
 
 std::string temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("mppi_test_testbench_" + name);
+  const fs::path d = fs::temp_directory_path() / ("mppi_test_testbench_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d.string();

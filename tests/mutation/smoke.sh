@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Mutation.Smoke: three fixed mutants of different kinds and files (an operator in weight.v, an
+# ap_memory address and an FSM transition in mppi_accel.v), each built (-O0, shallow trace: the
+# fastest build) and run through a short regression, which must fail on each.
+#   smoke.sh MPPI RTL_DIR BUILD_ACCEL_PLUGIN WORK_DIR
+set -euo pipefail
+mppi=$1 rtl=$2 build=$3 work=$4
+mkdir -p "$work"
+# ccache (when installed) keeps the Verilator runtime and unchanged model files between runs.
+command -v ccache >/dev/null && export OBJCACHE=ccache CCACHE_DIR=${CCACHE_DIR:-$work/ccache}
+sigs=("weight.v:operator:weight_sub_n2" "mppi_accel.v:address:u_out_address0+1@*" "mppi_accel.v:fsm:next:S_TREE->S_TAIL@*")
+select=()
+for s in "${sigs[@]}"; do select+=(--select "$s"); done
+"$mppi" mutate --rtl "$rtl" --out "$work/mutants" "${select[@]}"
+
+check() {  # the plugin of mutant $1, then the regression: exit 1 (a failed check) is the pass
+  local id=$1 rc=0
+  "$build" --rtl "$work/mutants/$id" --out "$work/$id.so" --design "$id" --opt -O0 --trace-depth 1 --jobs 1 --quiet \
+    --work "$work/$id.work" || { echo "smoke: $id: plugin build failed" >&2; return 1; }
+  rm -rf "$work/$id.work"
+  "$mppi" regress --design "$work/$id.so" --tests 2 --transactions 3 --out "$work/$id.regress" -q >"$work/$id.txt" 2>&1 || rc=$?
+  if [ "$rc" -ne 1 ]; then
+    echo "smoke: $id ($(sed -n "$(( 10#${id#m} + 2 ))p" "$work/mutants/mutants.tsv" | cut -f2)): regress exit $rc, expected 1 (killed)" >&2
+    return 1
+  fi
+  echo "smoke: $id killed: $(grep -m 1 '^regress: first failure:' "$work/$id.txt" | sed 's/^regress: first failure: //')"
+}
+pids=()
+for id in m000 m001 m002; do
+  check "$id" & pids+=($!)
+  [ ${#pids[@]} -ge 2 ] && { wait "${pids[0]}" || fail=1; pids=("${pids[@]:1}"); }
+done
+for p in "${pids[@]}"; do wait "$p" || fail=1; done
+[ "${fail:-0}" -eq 0 ] && echo "smoke: all 3 mutants killed"
+exit "${fail:-0}"

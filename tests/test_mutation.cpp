@@ -1,0 +1,239 @@
+// The mutant generator (rtl_gen/mutation.hpp): on hand-written lines of the emitter's and the
+// template's shapes, each kind's exact rewrite; on the generated paper design, every kind and
+// stage present, a deterministic choice per seed, each mutant one changed line of one file,
+// unique signatures, rejected sites replaced.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "mutation.hpp"
+
+using namespace mppi::rtl;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("mppi_test_mutation_" + std::to_string(getpid()) + "_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+// A few lines of each shape the generators emit.
+const char* kDatapath = R"(module weight (
+  input wire clk,
+  input wire in_valid,
+  input wire [7:0] a,
+  output wire out_valid,
+  output wire [4:0] e
+);
+  reg [2:1] valid_d;
+  assign out_valid = valid_d[2];
+  wire signed [7:0] weight_a_n0 = $signed(a);  // stage 0, input, s8.0
+  wire signed [7:0] weight_const_n1 = 8'sh13;  // stage 0, const, s8.4
+  wire signed [8:0] weight_add_n2 = 9'(weight_a_n0) + 9'(weight_const_n1);  // stage 0, add, s9.4
+  wire signed [7:0] weight_resize_n3 = (weight_add_n2 > 9'sh7f) ? 8'sh7f : (weight_add_n2 < 9'sh180) ? 8'sh80 : 8'(weight_add_n2);  // stage 0, resize, s8.4
+  reg signed [7:0] weight_resize_n3_d1;
+  reg signed [7:0] weight_resize_n3_d2;
+  always @(posedge clk) begin
+    weight_resize_n3_d1 <= weight_resize_n3;
+    weight_resize_n3_d2 <= weight_resize_n3_d1;
+  end
+  wire weight_lt_n4 = weight_resize_n3_d2 < weight_const_n1;  // stage 2, lt, u1.0
+  wire signed [7:0] weight_min_n5 = (weight_const_n1 < weight_resize_n3_d2) ? weight_const_n1 : weight_resize_n3_d2;  // stage 2, min, s8.4
+  assign e = weight_min_n5[4:0] ^ {4'd0, weight_lt_n4};
+endmodule
+)";
+
+const char* kTop = R"(module mppi_accel (
+  input wire ap_clk,
+  output wire [4:0] u_out_address0
+);
+  localparam [1:0] S_IDLE = 2'd0, S_LOAD = 2'd1,
+                   S_DONE = 2'd2;
+  reg [1:0] state;
+  reg [5:0] wi;
+  reg [18:0] un_rf [0:31];
+  wire loading = state == S_LOAD && wi < 6'd32;
+  assign u_out_address0 = wi[4:0];
+  always @(posedge ap_clk) begin
+    case (state)
+      S_LOAD: begin
+        wi <= wi + 6'd1;
+        if (wi == 6'd31) state <= S_DONE;
+      end
+      default: state <= S_IDLE;
+    endcase
+  end
+  wire [18:0] word = loading ? un_rf[wi[4:0]] : 19'd0;
+  weight l0_weight (.clk(ap_clk), .in_valid(loading), .a(word[7:0]), .out_valid(), .e());
+endmodule
+)";
+
+VerilogDesign small_design() {
+  const fs::path d = temp_dir("small");
+  write(d / "mppi_accel.v", kTop);
+  write(d / "weight.v", kDatapath);
+  write(d / "mppi_accel_small_info.h", "struct mppi_accel_small_info {};\n");
+  return load_verilog_design(d);
+}
+
+const MutationSite* find(const std::vector<MutationSite>& sites, const std::string& signature_prefix) {
+  for (const auto& s : sites)
+    if (s.signature.rfind(signature_prefix, 0) == 0) return &s;
+  return nullptr;
+}
+
+std::string trimmed(const std::string& s) { return s.substr(s.find_first_not_of(' ')); }
+
+// The mutated line of the first site whose signature starts with `prefix`, trimmed.
+std::string mutated(const std::vector<MutationSite>& sites, const std::string& prefix) {
+  const MutationSite* s = find(sites, prefix);
+  return s ? trimmed(s->mutated) : "(no site " + prefix + ")";
+}
+
+fs::path paper_dir() { return fs::path(MPPI_RTL_ACCEL_DIR) / "accel_paper"; }
+
+}  // namespace
+
+TEST(Mutation, DatapathRewrites) {
+  const std::vector<MutationSite> s = find_mutation_sites(small_design());
+  EXPECT_EQ(mutated(s, "weight.v:operator:weight_add_n2"),
+            "wire signed [8:0] weight_add_n2 = 9'(weight_a_n0) - 9'(weight_const_n1);  // stage 0, add, s9.4");
+  EXPECT_EQ(mutated(s, "weight.v:operator:weight_lt_n4"),
+            "wire weight_lt_n4 = weight_resize_n3_d2 > weight_const_n1;  // stage 2, lt, u1.0");
+  // 8'sh13 = 0001_0011: the significant bits are 4..0, the window reaches one above.
+  EXPECT_EQ(mutated(s, "weight.v:constant:weight_const_n1:bit4"),
+            "wire signed [7:0] weight_const_n1 = 8'sh3;  // stage 0, const, s8.4");
+  EXPECT_NE(find(s, "weight.v:constant:weight_const_n1:bit5"), nullptr);
+  EXPECT_EQ(find(s, "weight.v:constant:weight_const_n1:bit6"), nullptr);
+  EXPECT_EQ(mutated(s, "weight.v:saturation:weight_resize_n3"),
+            "wire signed [7:0] weight_resize_n3 = 8'(weight_add_n2);  // stage 0, resize, s8.4");
+  EXPECT_EQ(mutated(s, "weight.v:saturation:weight_min_n5:clamp"),
+            "wire signed [7:0] weight_min_n5 = weight_resize_n3_d2;  // stage 2, min, s8.4");
+  EXPECT_EQ(mutated(s, "weight.v:pipeline:weight_lt_n4:weight_resize_n3_d2:early"),
+            "wire weight_lt_n4 = weight_resize_n3_d1 < weight_const_n1;  // stage 2, lt, u1.0");
+  // Every read of the operand moves: the node reads one register, not one per use.
+  EXPECT_EQ(mutated(s, "weight.v:pipeline:weight_min_n5:weight_resize_n3_d2:early"),
+            "wire signed [7:0] weight_min_n5 = (weight_const_n1 < weight_resize_n3_d1) ? weight_const_n1 : "
+            "weight_resize_n3_d1;  // stage 2, min, s8.4");
+  EXPECT_EQ(mutated(s, "weight.v:pipeline:weight_resize_n3_d2:dropped"),
+            "weight_resize_n3_d2 <= weight_resize_n3;");
+  EXPECT_EQ(mutated(s, "weight.v:pipeline:out_valid:ahead"), "assign out_valid = valid_d[1];");
+  EXPECT_EQ(mutated(s, "weight.v:valid:out_valid=1'b1"), "assign out_valid = 1'b1;");
+  for (const auto& m : s) {
+    if (m.file == "weight.v") {
+      EXPECT_EQ(m.stage, 3) << m.signature;
+    }
+  }
+  // Inputs are not mutated (a different input is not a fault of the design).
+  for (const auto& m : s) EXPECT_EQ(m.signature.find("weight_a_n0:"), std::string::npos) << m.signature;
+}
+
+TEST(Mutation, TopLevelRewrites) {
+  const std::vector<MutationSite> s = find_mutation_sites(small_design());
+  EXPECT_EQ(mutated(s, "mppi_accel.v:address:u_out_address0+1"), "assign u_out_address0 = wi[4:0] + 5'd1;");
+  EXPECT_EQ(mutated(s, "mppi_accel.v:address:un_rf[wi[4:0]]"),
+            "wire [18:0] word = loading ? un_rf[wi[4:0] + 5'd1] : 19'd0;");
+  EXPECT_EQ(mutated(s, "mppi_accel.v:fsm:next:S_DONE->S_IDLE"), "if (wi == 6'd31) state <= S_IDLE;");
+  EXPECT_EQ(mutated(s, "mppi_accel.v:valid:loading=1'b1"), "wire loading = 1'b1;");
+  EXPECT_EQ(mutated(s, "mppi_accel.v:valid:in_valid"), "weight l0_weight (.clk(ap_clk), .in_valid(1'b0), .a(word[7:0]), .out_valid(), .e());");
+  EXPECT_EQ(mutated(s, "mppi_accel.v:operator:op+0"), "wi <= wi - 6'd1;");
+  std::set<std::string> fsm;
+  for (const auto& m : s)
+    if (m.kind == MutationKind::kFsm) fsm.insert(trimmed(m.mutated));
+  EXPECT_TRUE(fsm.count("if (wi == 6'd30) state <= S_DONE;"));
+  EXPECT_TRUE(fsm.count("if (wi == 6'd32) state <= S_DONE;"));
+  EXPECT_TRUE(fsm.count("wi <= wi + 6'd2;"));
+  EXPECT_TRUE(fsm.count("default: state <= S_LOAD;"));
+}
+
+TEST(Mutation, RejectsADirectoryWithoutTheTopLevel) {
+  const fs::path d = temp_dir("empty");
+  write(d / "weight.v", kDatapath);
+  EXPECT_THROW(load_verilog_design(d), std::runtime_error);
+}
+
+TEST(Mutation, PaperDesignHasEveryKindInEveryStage) {
+  const VerilogDesign d = load_verilog_design(paper_dir());
+  const std::vector<MutationSite> sites = find_mutation_sites(d);
+  std::map<MutationKind, std::set<int>> stages;
+  std::set<std::string> signatures;
+  for (const auto& s : sites) {
+    stages[s.kind].insert(s.stage);
+    EXPECT_TRUE(signatures.insert(s.signature).second) << "duplicate " << s.signature;
+  }
+  for (const MutationKind k : kAllMutationKinds) {
+    EXPECT_EQ(stages[k], (std::set<int>{1, 2, 3, 4})) << kind_name(k);
+  }
+  const MutantSelection sel = select_mutants(sites, 60, 1);
+  ASSERT_EQ(sel.mutants.size(), 60u);
+  std::map<MutationKind, int> per_kind;
+  std::map<int, int> per_stage;
+  for (const auto& m : sel.mutants) ++per_kind[m.kind], ++per_stage[m.stage];
+  for (const MutationKind k : kAllMutationKinds) EXPECT_GE(per_kind[k], 8) << kind_name(k);
+  for (int st = 1; st <= 4; ++st) EXPECT_GE(per_stage[st], 12) << "stage " << st;
+}
+
+TEST(Mutation, DeterministicPerSeed) {
+  const VerilogDesign d = load_verilog_design(paper_dir());
+  const std::vector<MutationSite> sites = find_mutation_sites(d);
+  const auto sigs = [&](std::uint64_t seed) {
+    std::vector<std::string> r;
+    for (const auto& m : select_mutants(sites, 60, seed).mutants) r.push_back(m.signature);
+    return r;
+  };
+  EXPECT_EQ(sigs(1), sigs(1));
+  EXPECT_EQ(find_mutation_sites(load_verilog_design(paper_dir())).size(), sites.size());
+  EXPECT_NE(sigs(1), sigs(2));
+}
+
+TEST(Mutation, EachMutantChangesExactlyOneLine) {
+  const VerilogDesign d = load_verilog_design(paper_dir());
+  const MutantSelection sel = select_mutants(find_mutation_sites(d), 60, 1);
+  const fs::path out = temp_dir("one_line");
+  for (std::size_t i = 0; i < sel.mutants.size(); ++i) {
+    const MutationSite& m = sel.mutants[i];
+    const fs::path dir = out / mutant_id(i);
+    write_mutant(d, m, dir);
+    const VerilogDesign w = load_verilog_design(dir);
+    ASSERT_EQ(w.files.size(), d.files.size());
+    ASSERT_TRUE(fs::exists(dir / d.companions.at(0).filename())) << "the info header, for the latency check";
+    int changed = 0;
+    for (std::size_t f = 0; f < d.files.size(); ++f) {
+      ASSERT_EQ(w.files[f].lines.size(), d.files[f].lines.size()) << m.signature;
+      for (std::size_t l = 0; l < d.files[f].lines.size(); ++l)
+        if (w.files[f].lines[l] != d.files[f].lines[l]) {
+          ++changed;
+          EXPECT_EQ(w.files[f].name, m.file);
+          EXPECT_EQ(l + 1, m.line);
+        }
+    }
+    EXPECT_EQ(changed, 1) << m.signature;
+  }
+  fs::remove_all(out);
+}
+
+TEST(Mutation, RejectedSitesAreReplacedFromTheSamePool) {
+  const VerilogDesign d = load_verilog_design(paper_dir());
+  const std::vector<MutationSite> sites = find_mutation_sites(d);
+  int calls = 0;
+  const MutantSelection sel = select_mutants(sites, 21, 5, [&](const MutationSite&) { return ++calls % 3 != 0; });
+  EXPECT_EQ(sel.mutants.size(), 21u);
+  EXPECT_EQ(sel.discarded.size(), static_cast<std::size_t>(calls) - 21);
+  std::map<MutationKind, int> per_kind;
+  for (const auto& m : sel.mutants) ++per_kind[m.kind];
+  for (const MutationKind k : kAllMutationKinds) EXPECT_EQ(per_kind[k], 3) << kind_name(k);
+  EXPECT_EQ(mutant_id(7), "m007");
+  EXPECT_EQ(mutant_id(1234), "m1234");
+}
