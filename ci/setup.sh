@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(cmake g++ make verilator iverilog yosys libeigen3-dev libgtest-dev libbenchmark-dev
+packages=(cmake g++ make ccache verilator iverilog yosys libeigen3-dev libgtest-dev libbenchmark-dev
           libcli11-dev nlohmann-json3-dev)
 missing=()
 for p in "${packages[@]}"; do
