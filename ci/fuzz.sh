@@ -10,17 +10,7 @@ cd "$(dirname "$0")/.."
 # Debian 12: clang 14, its runtimes (libFuzzer, sanitizers) and OpenMP (the project needs it).
 packages=(clang libclang-rt-14-dev libomp-14-dev cmake make libeigen3-dev libgtest-dev libcli11-dev
           nlohmann-json3-dev)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "fuzz: installing ${missing[*]}"
-  SUDO=""
-  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
-  $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
+ci/install_packages.sh fuzz "${packages[@]}"
 
 FUZZ_SECONDS=${FUZZ_SECONDS:-60}
 BUILD_DIR=${BUILD_DIR:-build-fuzz}

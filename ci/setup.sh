@@ -6,17 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(cmake g++ make ccache verilator iverilog yosys libeigen3-dev libgtest-dev libbenchmark-dev
           libcli11-dev nlohmann-json3-dev)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "setup: installing ${missing[*]}"
-  SUDO=""
-  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
-  $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
+ci/install_packages.sh setup "${packages[@]}"
 
 BUILD_DIR=${BUILD_DIR:-build}
 # A configure that failed half-way leaves a cache without the generated build files.
