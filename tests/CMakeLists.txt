@@ -58,23 +58,24 @@ mppi_test(test_rtl_schedule SOURCES test_rtl_schedule.cpp LIBS mppi_rtl_gen)
 
 find_program(MPPI_VERILATOR_EXE verilator)
 find_program(MPPI_IVERILOG_EXE iverilog)
+# mppi_rtl_lint(NAME TOP SOURCES...): lint with Verilator (-Wall) and Icarus (-Wall); any output
+# at all fails the test (run_clean.cmake).
+function(mppi_rtl_lint name top)
+  string(REPLACE ";" "|" srcs "${ARGN}")
+  if(MPPI_VERILATOR_EXE)
+    add_test(NAME rtl_lint_verilator_${name}
+             COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${MPPI_VERILATOR_EXE}|--lint-only|-Wall|--top-module|${top}|${srcs}"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_clean.cmake)
+  endif()
+  if(MPPI_IVERILOG_EXE)
+    add_test(NAME rtl_lint_iverilog_${name}
+             COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${MPPI_IVERILOG_EXE}|-g2012|-Wall|-o|/dev/null|${srcs}"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_clean.cmake)
+  endif()
+endfunction()
 foreach(m IN LISTS MPPI_RTL_DATAPATHS)
-  foreach(v IN ITEMS ${MPPI_DATAPATHS_DIR}/${m}.v ${MPPI_DATAPATHS_DIR_3NS}/${m}.v)
-    set(name ${m})
-    if(v MATCHES "_3ns/")
-      set(name ${m}_3ns)
-    endif()
-    if(MPPI_VERILATOR_EXE)
-      add_test(NAME rtl_lint_verilator_${name}
-               COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${MPPI_VERILATOR_EXE}|--lint-only|-Wall|${v}"
-                       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_clean.cmake)
-    endif()
-    if(MPPI_IVERILOG_EXE)
-      add_test(NAME rtl_lint_iverilog_${name}
-               COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${MPPI_IVERILOG_EXE}|-g2012|-Wall|-o|/dev/null|${v}"
-                       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_clean.cmake)
-    endif()
-  endforeach()
+  mppi_rtl_lint(${m} ${m} ${MPPI_DATAPATHS_DIR}/${m}.v)
+  mppi_rtl_lint(${m}_3ns ${m} ${MPPI_DATAPATHS_DIR_3NS}/${m}.v)
 endforeach()
 
 # verilate() runs Verilator at configure time, so the Verilated test is a project of its own
@@ -107,18 +108,7 @@ endif()
 # the C simulation (test_rtl_accel, on the plugins of verilator/).
 foreach(tag IN ITEMS ci paper)
   set(d ${MPPI_RTL_ACCEL_DIR}/accel_${tag})
-  set(srcs ${d}/mppi_accel.v ${d}/seed.v ${d}/noise.v ${d}/rollout.v ${d}/weight.v ${d}/tail.v)
-  string(REPLACE ";" "|" srcs_arg "${srcs}")
-  if(MPPI_VERILATOR_EXE)
-    add_test(NAME rtl_lint_verilator_mppi_accel_${tag}
-             COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${MPPI_VERILATOR_EXE}|--lint-only|-Wall|--top-module|mppi_accel|${srcs_arg}"
-                     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_clean.cmake)
-  endif()
-  if(MPPI_IVERILOG_EXE)
-    add_test(NAME rtl_lint_iverilog_mppi_accel_${tag}
-             COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${MPPI_IVERILOG_EXE}|-g2012|-Wall|-o|/dev/null|${srcs_arg}"
-                     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_clean.cmake)
-  endif()
+  mppi_rtl_lint(mppi_accel_${tag} mppi_accel ${d}/mppi_accel.v ${d}/seed.v ${d}/noise.v ${d}/rollout.v ${d}/weight.v ${d}/tail.v)
 endforeach()
 # The Verilated accelerator (verilator/ plugins) against the C simulation: a hand-written driver
 # (test_rtl_accel) and the MPPI testbench on uvm_lite (test_testbench: the regression on subsets
