@@ -17,6 +17,9 @@ int64_t signed_of(std::uint64_t v, int w) {
 std::uint64_t bits(int64_t raw, int w) {
   return static_cast<std::uint64_t>(raw) & ((w >= 64 ? 0 : (std::uint64_t{1} << w)) - 1);
 }
+// The input ports, in the order of the read-count arrays.
+constexpr const char* kInputNames[] = {"x0", "u_in", "xref"};
+
 int state_width(const hls::KernelFormats& f) { return std::max({f.pos.w, f.yaw.w, f.vel.w}); }
 
 std::uint64_t watchdog_of(const vl::AccelInfo& info, const hls::KernelParams& kp, std::uint64_t configured) {
@@ -99,11 +102,10 @@ void AccelEnvironment::start(std::uint64_t id) {
   // on_start runs in the drive phase of the ap_start cycle: the counts are those of the idle time
   // since the previous ap_done.
   const std::array<std::uint64_t, 3> now{x0_port_.reads(), u_in_port_.reads(), xref_port_.reads()};
-  const char* names[] = {"x0", "u_in", "xref"};
   for (int i = 0; i < 3; ++i)
     if (now[i] != reads_at_done_[i])
-      reports_.error(std::string(names[i]) + "_port", std::to_string(now[i] - reads_at_done_[i]) + " read(s) of " +
-                                                          names[i] + " while no transaction was in progress", id);
+      reports_.error(std::string(kInputNames[i]) + "_port", std::to_string(now[i] - reads_at_done_[i]) + " read(s) of " +
+                                                          kInputNames[i] + " while no transaction was in progress", id);
   reads_at_start_ = now;
   seed_.set(t.in.seed);
   step_.set(t.in.step);
@@ -129,11 +131,10 @@ void AccelEnvironment::done(std::uint64_t id, std::uint64_t cycle) {
   // The inputs: each word read once.
   const std::array<std::uint64_t, 3> now{x0_port_.reads(), u_in_port_.reads(), xref_port_.reads()};
   const std::array<std::size_t, 3> depth{x0_.depth(), u_in_.depth(), xref_.depth()};
-  const char* names[] = {"x0", "u_in", "xref"};
   for (int i = 0; i < 3; ++i)
     if (now[i] - reads_at_start_[i] != depth[i])
-      reports_.error(std::string(names[i]) + "_port", std::to_string(now[i] - reads_at_start_[i]) + " reads of " +
-                                                          names[i] + " in the transaction (expected each of its " +
+      reports_.error(std::string(kInputNames[i]) + "_port", std::to_string(now[i] - reads_at_start_[i]) + " reads of " +
+                                                          kInputNames[i] + " in the transaction (expected each of its " +
                                                           std::to_string(depth[i]) + " words once)", id);
   reads_at_done_ = now;
   // The scalars: valid in the ap_done cycle.

@@ -319,7 +319,7 @@ RegressionSummary run_regression(const RegressionOptions& o, std::ostream& out) 
         const std::string file =
             (fs::path(o.out) / (r.name + "_fail" + (info.fst ? ".fst" : ".vcd"))).string();
         fs::create_directories(o.out);
-        FileResult again = run_file(o, design, tests[i], TraceWindow{file, from, to});
+        (void)run_file(o, design, tests[i], TraceWindow{file, from, to});  // only the trace is wanted
         r.trace = file + " (cycles " + std::to_string(from) + ".." + std::to_string(to) + ")";
       }
       const std::size_t done = ++finished;
