@@ -1,6 +1,6 @@
 # The bridge from golden transactions and parameters to the fixed-point kernel.
-add_library(mppi_csim csim_controller.cpp csim_accuracy.cpp)
-target_include_directories(mppi_csim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(mppi_csim csim/csim_controller.cpp csim/csim_accuracy.cpp)
+target_include_directories(mppi_csim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mppi_csim PUBLIC mppi_golden mppi_vectors mppi_hls)
 
 # The MPPI testbench: uvm_lite's roles around the accelerator plugin (verilator/accel_model.hpp),
@@ -14,7 +14,7 @@ add_library(mppi_testbench
   testbench/rtl_controller.cpp
   testbench/random_transactions.cpp
 )
-target_include_directories(mppi_testbench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/testbench)
+target_include_directories(mppi_testbench PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mppi_testbench PUBLIC mppi_csim mppi_uvm_lite mppi_accel_loader OpenMP::OpenMP_CXX Threads::Threads)
 
 # The `mppi` command-line program: one executable, one file per subcommand.
@@ -34,4 +34,4 @@ add_executable(mppi
   cmd_mutate.cpp
   cmd_rtl_bench.cpp
 )
-target_link_libraries(mppi PRIVATE mppi_testbench mppi_golden mppi_vectors mppi_csim mppi_rtl_gen CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(mppi PRIVATE mppi_testbench mppi_golden mppi_vectors mppi_csim mppi_rtl_gen mppi_mutation CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -9,10 +9,10 @@
 #include <cstdio>
 #include <sstream>
 
-#include "atomic_file.hpp"
-#include "common_options.hpp"
-#include "mppi_solver.hpp"
-#include "subcommands.hpp"
+#include "apps/common_options.hpp"
+#include "apps/subcommands.hpp"
+#include "common/atomic_file.hpp"
+#include "golden/mppi_solver.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -2,11 +2,11 @@
 #include <cstdio>
 #include <iostream>
 
-#include "atomic_file.hpp"
-#include "common_options.hpp"
-#include "run_support.hpp"
-#include "subcommands.hpp"
-#include "svg_plot.hpp"
+#include "apps/common_options.hpp"
+#include "apps/run_support.hpp"
+#include "apps/subcommands.hpp"
+#include "common/atomic_file.hpp"
+#include "golden/svg_plot.hpp"
 
 namespace mppi::cli {
 

@@ -4,10 +4,10 @@
 #include <chrono>
 #include <cstdio>
 
-#include "common_options.hpp"
-#include "csim_accuracy.hpp"
-#include "run_support.hpp"
-#include "subcommands.hpp"
+#include "apps/common_options.hpp"
+#include "apps/csim/csim_accuracy.hpp"
+#include "apps/run_support.hpp"
+#include "apps/subcommands.hpp"
 
 namespace mppi::cli {
 

@@ -5,11 +5,11 @@
 #include <filesystem>
 #include <map>
 
-#include "atomic_file.hpp"
-#include "common_options.hpp"
-#include "run_support.hpp"
-#include "subcommands.hpp"
-#include "svg_plot.hpp"
+#include "apps/common_options.hpp"
+#include "apps/run_support.hpp"
+#include "apps/subcommands.hpp"
+#include "common/atomic_file.hpp"
+#include "golden/svg_plot.hpp"
 
 namespace mppi::cli {
 namespace {
@@ -24,10 +24,11 @@ uint64_t counter(const ExperimentSummary& s, const std::string& name) {
 }
 
 // The paper-style table: one row per controller run here (the RTL's with its cycles per step and
-// the latency they take at 200 MHz), then the paper's Table I rows (its hardware, its tracks).
+// the latency they take at the design's clock), then the paper's Table I rows (its hardware, its
+// tracks).
 void print_table(const std::vector<std::pair<std::string, ExperimentSummary>>& rows) {
   std::printf("\n| %-24s | %5s | %7s | %14s | %14s | %15s | %11s | %16s |\n", "Controller", "Tests", "Success",
-              "Avg error (cm)", "Max error (cm)", "Time/step (ms)", "Cycles/step", "Latency@200MHz");
+              "Avg error (cm)", "Max error (cm)", "Time/step (ms)", "Cycles/step", "Latency/step");
   std::printf("|%s|%s|%s|%s|%s|%s|%s|%s|\n", std::string(26, '-').c_str(), std::string(7, '-').c_str(),
               std::string(9, '-').c_str(), std::string(16, '-').c_str(), std::string(16, '-').c_str(),
               std::string(17, '-').c_str(), std::string(13, '-').c_str(), std::string(18, '-').c_str());
@@ -37,7 +38,8 @@ void print_table(const std::vector<std::pair<std::string, ExperimentSummary>>& r
     if (steps > 0) {
       const double c = static_cast<double>(counter(s, "rtl.cycles")) / static_cast<double>(steps);
       std::snprintf(cycles, sizeof cycles, "%.0f", c);
-      std::snprintf(latency, sizeof latency, "%.2f us", c / 200.0);
+      const double us = static_cast<double>(counter(s, "rtl.ps")) / static_cast<double>(steps) * 1e-6;
+      std::snprintf(latency, sizeof latency, "%.2f us", us);
     }
     std::printf("| %-24s | %5d | %6.1f%% | %14.1f | %14.1f | %15.3f | %11s | %16s |\n", controller.c_str(), s.tests,
                 100.0 * s.success_rate, s.mean_cross_track_cm, s.max_cross_track_cm, s.compute_mean_ms, cycles, latency);

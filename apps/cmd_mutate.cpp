@@ -1,4 +1,4 @@
-// mppi mutate: mutants of a generated accelerator directory (rtl_gen/mutation.hpp) for
+// mppi mutate: mutants of a generated accelerator directory (mutation/mutation.hpp) for
 // ci/mutation.sh: out/m000/, out/m001/... (each the whole design with one line changed) and
 // out/mutants.tsv. Every mutant is linted with Verilator first; one that does not parse is
 // discarded (out/discarded.tsv) and replaced by another site of the same kind and stage.
@@ -9,9 +9,9 @@
 #include <map>
 #include <stdexcept>
 
-#include "atomic_file.hpp"
-#include "mutation.hpp"
-#include "subcommands.hpp"
+#include "apps/subcommands.hpp"
+#include "common/atomic_file.hpp"
+#include "mutation/mutation.hpp"
 
 namespace mppi::cli {
 

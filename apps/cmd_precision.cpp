@@ -9,12 +9,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "atomic_file.hpp"
-#include "common_options.hpp"
-#include "csim_accuracy.hpp"
-#include "run_support.hpp"
-#include "subcommands.hpp"
-#include "svg_plot.hpp"
+#include "apps/common_options.hpp"
+#include "apps/csim/csim_accuracy.hpp"
+#include "apps/run_support.hpp"
+#include "apps/subcommands.hpp"
+#include "common/atomic_file.hpp"
+#include "golden/svg_plot.hpp"
 
 namespace mppi::cli {
 namespace {

@@ -3,11 +3,11 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "common_options.hpp"
-#include "mppi_solver.hpp"
-#include "run_support.hpp"
-#include "subcommands.hpp"
-#include "transaction_file.hpp"
+#include "apps/common_options.hpp"
+#include "apps/run_support.hpp"
+#include "apps/subcommands.hpp"
+#include "golden/mppi_solver.hpp"
+#include "vectors/transaction_file.hpp"
 
 namespace mppi::cli {
 

@@ -3,10 +3,10 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "accel_model.hpp"
-#include "regression.hpp"
-#include "run_support.hpp"
-#include "subcommands.hpp"
+#include "apps/run_support.hpp"
+#include "apps/subcommands.hpp"
+#include "apps/testbench/regression.hpp"
+#include "verilator/accel_model.hpp"
 
 namespace mppi::cli {
 

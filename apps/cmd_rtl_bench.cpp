@@ -9,12 +9,12 @@
 #include <cstdio>
 #include <vector>
 
-#include "accel_environment.hpp"
-#include "csim_controller.hpp"
-#include "regression.hpp"
-#include "run_support.hpp"
-#include "subcommands.hpp"
-#include "transaction_file.hpp"
+#include "apps/csim/csim_controller.hpp"
+#include "apps/run_support.hpp"
+#include "apps/subcommands.hpp"
+#include "apps/testbench/accel_environment.hpp"
+#include "apps/testbench/regression.hpp"
+#include "vectors/transaction_file.hpp"
 
 namespace mppi::cli {
 
@@ -45,7 +45,7 @@ void register_rtl_bench(CLI::App& app) {
     const vectors::TransactionFile file = vectors::load_transactions(o->vectors);
     const std::string design = o->design == "auto" ? tb::design_for(file.params.K, file.params.N) : o->design;
     const auto probe = vl::load_accel_model(vl::accel_plugin_path(design));
-    const hls::KernelParams kp = kernel_params(file.params, probe->info().P > 0 ? probe->info().P : 4);
+    const hls::KernelParams kp = kernel_params(file.params, probe->info().lanes());
     std::printf("rtl-bench: design '%s' (K=%d N=%d P=%d), %d transactions x %d repetitions, Verilator threads %d\n",
                 probe->info().design.c_str(), kp.K, kp.N, kp.P, o->transactions, o->repeat, probe->info().threads);
     std::vector<double> bare_rate, tb_rate, ratio;

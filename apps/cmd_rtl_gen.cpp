@@ -6,14 +6,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "atomic_file.hpp"
-#include "common_options.hpp"
-#include "csim_controller.hpp"
-#include "accelerator.hpp"
-#include "emit_datapaths.hpp"
-#include "latency_model.hpp"
-#include "run_support.hpp"
-#include "subcommands.hpp"
+#include "apps/common_options.hpp"
+#include "apps/csim/csim_controller.hpp"
+#include "apps/run_support.hpp"
+#include "apps/subcommands.hpp"
+#include "common/atomic_file.hpp"
+#include "rtl_gen/codegen/accelerator.hpp"
+#include "rtl_gen/codegen/emit_datapaths.hpp"
+#include "rtl_gen/schedule/latency_model.hpp"
 
 namespace mppi::cli {
 void register_rtl_gen(CLI::App& app) {

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "subcommands.hpp"
-#include "svg_plot.hpp"
-#include "track.hpp"
+#include "apps/subcommands.hpp"
+#include "golden/svg_plot.hpp"
+#include "golden/track.hpp"
 
 namespace mppi::cli {
 namespace {

@@ -1,4 +1,4 @@
-#include "common_options.hpp"
+#include "apps/common_options.hpp"
 
 namespace mppi::cli {
 

@@ -6,7 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "params.hpp"
+#include "golden/params.hpp"
 
 namespace mppi::cli {
 

@@ -2,7 +2,7 @@
 #include <exception>
 #include <iostream>
 
-#include "subcommands.hpp"
+#include "apps/subcommands.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"mppi-rtl: MPPI golden model, fixed-point kernel, RTL generation and regression"};

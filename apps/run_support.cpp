@@ -1,14 +1,14 @@
-#include "run_support.hpp"
+#include "apps/run_support.hpp"
 
-#include "rtl_controller.hpp"
+#include "apps/testbench/rtl_controller.hpp"
 
 #include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <stdexcept>
 
-#include "csim_controller.hpp"
-#include "mppi_solver.hpp"
+#include "apps/csim/csim_controller.hpp"
+#include "golden/mppi_solver.hpp"
 
 namespace mppi::cli {
 

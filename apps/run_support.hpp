@@ -7,11 +7,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "closed_loop.hpp"
-#include "experiment.hpp"
-#include "kernel_params.hpp"
-#include "track.hpp"
-#include "transaction_file.hpp"
+#include "golden/closed_loop.hpp"
+#include "golden/experiment.hpp"
+#include "golden/track.hpp"
+#include "hls/kernel_params.hpp"
+#include "vectors/transaction_file.hpp"
 
 namespace mppi::cli {
 

@@ -15,7 +15,7 @@
 # [full only] is one the subset missed: the measure of the subset's strength; [random only] one
 # that only the constrained-random tests find. A survivor in a traced datapath module also goes
 # through that module's own ctest (module-killed if it fails).
-# Survivors listed in rtl_gen/mutation_equivalent.tsv (signature or glob, reason) are equivalent;
+# Survivors listed in mutation/equivalent.tsv (signature or glob, reason) are equivalent;
 # any other survivor, or a mutant whose plugin does not build, makes the exit status non-zero.
 set -euo pipefail
 
@@ -295,7 +295,7 @@ text = ['# Mutation testing of mppi_accel (ci/mutation.sh)', '',
             ', '.join(full_only) or 'none', ', '.join(random_only) or 'none'),
         '']
 if stale:
-    text += ['Listed in mutation_equivalent.tsv but not surviving (stale entries): %s' % ', '.join(stale), '']
+    text += ['Listed in mutation/equivalent.tsv but not surviving (stale entries): %s' % ', '.join(stale), '']
 text += ['| id | stage | kind | description | result | first failing check |', '|---|---|---|---|---|---|']
 for r in rows:
     result = '**%s**' % r['result'] if r['result'] in ('survived', 'module-killed', 'build-failed', 'error') else r['result']
@@ -329,7 +329,7 @@ main() {
   subset=${MUTATION_SUBSET:---tests 3 --transactions 5}
   limit=${MUTATION_TIMEOUT:-600}
   random_tests=${MUTATION_RANDOM:-10}
-  equivalent_file=$root/rtl_gen/mutation_equivalent.tsv
+  equivalent_file=$root/mutation/equivalent.tsv
   t_start=$(date +%s)
 
   if [ -f "$build_dir/CMakeCache.txt" ]; then
@@ -360,7 +360,7 @@ main() {
   fi
 
   # MUTATION_RESUME=1: the mutants and their results are kept; only the survivors' triage and
-  # the summary are redone (after an edit of mutation_equivalent.tsv, say).
+  # the summary are redone (after an edit of mutation/equivalent.tsv, say).
   if [ "$resume" != 1 ]; then
     "$mppi" mutate --rtl "$rtl" --out "$out/mutants" --count "$count" --seed "$seed" | tee "$out/mutate.txt"
     echo "mutation: $(( $(wc -l <"$manifest") - 1 )) mutants, $parallel at a time (make -j$build_jobs each); subset: $subset"

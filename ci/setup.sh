@@ -9,8 +9,15 @@ packages=(cmake g++ make ccache verilator iverilog yosys libeigen3-dev libgtest-
 ci/install_packages.sh setup "${packages[@]}"
 
 BUILD_DIR=${BUILD_DIR:-build}
+# ccache with paths relative to the checkout: a second checkout (a git worktree, a CI cache)
+# reuses the objects of files it shares; OBJCACHE does the same for the Verilated models.
+launcher=()
+if command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  export CCACHE_BASEDIR=$PWD OBJCACHE=${OBJCACHE:-ccache}
+fi
 # A configure that failed half-way leaves a cache without the generated build files.
 if [ ! -f "$BUILD_DIR/CMakeCache.txt" ] || [ ! -f "$BUILD_DIR/cmake_install.cmake" ]; then
-  cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release ${CMAKE_ARGS:-}
+  cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" ${CMAKE_ARGS:-}
 fi
 cmake --build "$BUILD_DIR" -j "$(nproc)"

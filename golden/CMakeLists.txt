@@ -1,8 +1,6 @@
 # golden/: the double-precision reference MPPI (Eigen + OpenMP). Depends on nothing else here.
 add_library(mppi_golden
   params.cpp
-  atomic_file.cpp
-  text_input.cpp
   noise.cpp
   filters.cpp
   mppi_solver.cpp
@@ -13,5 +11,5 @@ add_library(mppi_golden
   experiment.cpp
   svg_plot.cpp
 )
-target_include_directories(mppi_golden PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mppi_golden PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_include_directories(mppi_golden PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mppi_golden PUBLIC mppi_common Eigen3::Eigen OpenMP::OpenMP_CXX)

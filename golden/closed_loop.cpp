@@ -1,4 +1,4 @@
-#include "closed_loop.hpp"
+#include "golden/closed_loop.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "dynamics.hpp"
-#include "reference.hpp"
+#include "golden/dynamics.hpp"
+#include "golden/reference.hpp"
 
 namespace mppi {
 namespace {

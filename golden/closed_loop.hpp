@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "controller.hpp"
-#include "params.hpp"
-#include "track.hpp"
+#include "golden/controller.hpp"
+#include "golden/params.hpp"
+#include "golden/track.hpp"
 
 namespace mppi {
 

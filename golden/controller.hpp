@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "types.hpp"
+#include "golden/types.hpp"
 
 namespace mppi {
 

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "params.hpp"
-#include "types.hpp"
+#include "golden/params.hpp"
+#include "golden/types.hpp"
 
 namespace mppi {
 

@@ -1,4 +1,4 @@
-#include "experiment.hpp"
+#include "golden/experiment.hpp"
 
 #include <algorithm>
 #include <stdexcept>

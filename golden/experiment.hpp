@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "closed_loop.hpp"
+#include "golden/closed_loop.hpp"
 
 namespace mppi {
 

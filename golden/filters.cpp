@@ -1,4 +1,4 @@
-#include "filters.hpp"
+#include "golden/filters.hpp"
 
 #include <algorithm>
 #include <array>

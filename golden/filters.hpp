@@ -1,8 +1,8 @@
 // Temporal smoothing of the control update du (N x 2), applied column by column.
 #pragma once
 
-#include "params.hpp"
-#include "types.hpp"
+#include "golden/params.hpp"
+#include "golden/types.hpp"
 
 namespace mppi {
 

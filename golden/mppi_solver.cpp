@@ -1,4 +1,4 @@
-#include "mppi_solver.hpp"
+#include "golden/mppi_solver.hpp"
 
 #include <algorithm>
 #include <array>
@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "dynamics.hpp"
-#include "filters.hpp"
-#include "noise.hpp"
+#include "golden/dynamics.hpp"
+#include "golden/filters.hpp"
+#include "golden/noise.hpp"
 
 namespace mppi {
 namespace {

@@ -3,8 +3,8 @@
 
 #include <vector>
 
-#include "controller.hpp"
-#include "params.hpp"
+#include "golden/controller.hpp"
+#include "golden/params.hpp"
 
 namespace mppi {
 

@@ -1,8 +1,8 @@
-#include "noise.hpp"
+#include "golden/noise.hpp"
 
 #include <cmath>
 
-#include "types.hpp"
+#include "golden/types.hpp"
 
 namespace mppi::noise {
 

@@ -1,4 +1,4 @@
-#include "params.hpp"
+#include "golden/params.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -8,20 +8,14 @@
 #include <limits>
 #include <stdexcept>
 
-#include "text_input.hpp"
+#include "common/text.hpp"
+#include "common/text_input.hpp"
 
 namespace mppi {
 namespace {
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
-
 double parse_double(const std::string& key, const std::string& text) {
-  const std::string t = trim(text);
+  const std::string t{trim(text)};
   double v = 0.0;
   const auto res = std::from_chars(t.data(), t.data() + t.size(), v);
   if (res.ec != std::errc() || res.ptr != t.data() + t.size() || !std::isfinite(v))
@@ -30,7 +24,7 @@ double parse_double(const std::string& key, const std::string& text) {
 }
 
 long long parse_int(const std::string& key, const std::string& text) {
-  const std::string t = trim(text);
+  const std::string t{trim(text)};
   long long v = 0;
   const auto res = std::from_chars(t.data(), t.data() + t.size(), v);
   if (res.ec != std::errc() || res.ptr != t.data() + t.size())
@@ -116,7 +110,7 @@ const std::vector<Field>& fields() {
       MPPI_VEC_FIELD(R),
       Field{"control_cost",
             [](Params& p, const std::string& v) {
-              const std::string t = trim(v);
+              const std::string t{trim(v)};
               if (t == "gamma") p.control_cost = ControlCost::kReferenceGamma;
               else if (t == "R") p.control_cost = ControlCost::kPaperR;
               else throw std::invalid_argument("parameter 'control_cost': expected gamma or R, got " + quoted_excerpt(t));
@@ -124,7 +118,7 @@ const std::vector<Field>& fields() {
             [](const Params& p) { return to_string(p.control_cost); }},
       Field{"smoothing",
             [](Params& p, const std::string& v) {
-              const std::string t = trim(v);
+              const std::string t{trim(v)};
               if (t == "none") p.smoothing = Smoothing::kNone;
               else if (t == "ma") p.smoothing = Smoothing::kMovingAverage;
               else if (t == "sg") p.smoothing = Smoothing::kSavitzkyGolay;
@@ -213,7 +207,7 @@ void apply_override(Params& p, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos)
     throw std::invalid_argument("parameter override " + quoted_excerpt(assignment) + ": expected key=value");
-  const std::string key = trim(assignment.substr(0, eq));
+  const std::string key{trim(assignment.substr(0, eq))};
   const std::string value = assignment.substr(eq + 1);
   for (const Field& f : fields()) {
     if (key == f.name) {
@@ -242,7 +236,7 @@ void apply_override_file(Params& p, const std::string& path) {
         std::snprintf(hex, sizeof hex, "0x%02x", static_cast<unsigned>(c));
         throw std::invalid_argument(where + "non-text byte " + hex + " (not a parameter file?)");
       }
-    const std::string t = trim(line);
+    const std::string t{trim(line)};
     if (t.empty() || t[0] == '#') continue;
     try {
       apply_override(p, t);

@@ -1,6 +1,6 @@
-#include "reference.hpp"
+#include "golden/reference.hpp"
 
-#include "dynamics.hpp"
+#include "golden/dynamics.hpp"
 
 namespace mppi {
 

@@ -2,9 +2,9 @@
 // forward-window nearest-waypoint search per step, shared by all K samples (REFERENCE.md s.2).
 #pragma once
 
-#include "params.hpp"
-#include "track.hpp"
-#include "types.hpp"
+#include "golden/params.hpp"
+#include "golden/track.hpp"
+#include "golden/types.hpp"
 
 namespace mppi {
 

@@ -1,6 +1,6 @@
 // Minimal SVG writer for track plots and line plots: hand-written so the golden model has no
 // plotting dependency; output rounded and decimated so committed/CI artefacts stay small.
-#include "svg_plot.hpp"
+#include "golden/svg_plot.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -9,7 +9,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "atomic_file.hpp"
+#include "common/atomic_file.hpp"
+#include "common/text.hpp"
 
 namespace mppi {
 namespace {
@@ -32,34 +33,6 @@ std::string num(double v) {
   while (!s.empty() && s.back() == '0') s.pop_back();
   if (!s.empty() && s.back() == '.') s.pop_back();
   return s;
-}
-
-std::string xml_escape(const std::string& s) {
-  std::string o;
-  o.reserve(s.size());
-  for (const char c : s) {
-    switch (c) {
-      case '&':
-        o += "&amp;";
-        break;
-      case '<':
-        o += "&lt;";
-        break;
-      case '>':
-        o += "&gt;";
-        break;
-      case '"':
-        o += "&quot;";
-        break;
-      case '\'':
-        o += "&apos;";
-        break;
-      default:
-        // Control characters are not allowed in XML 1.0 text.
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n') o += c;
-    }
-  }
-  return o;
 }
 
 struct Box {

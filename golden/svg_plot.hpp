@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "track.hpp"
+#include "golden/track.hpp"
 
 namespace mppi {
 

@@ -1,5 +1,5 @@
 // Track geometry queries and the track CSV format (see vectors/tracks/README.md).
-#include "track.hpp"
+#include "golden/track.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -10,8 +10,9 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "atomic_file.hpp"
-#include "text_input.hpp"
+#include "common/atomic_file.hpp"
+#include "common/text.hpp"
+#include "common/text_input.hpp"
 
 namespace mppi {
 namespace {
@@ -27,13 +28,6 @@ constexpr std::size_t kMaxFileBytes = 256u << 20;  // 256 MiB: millions of rows,
 
 void require_nonempty(const Track& track, const char* what) {
   if (track.wp.empty()) throw std::invalid_argument(std::string(what) + ": track has no waypoints");
-}
-
-std::string_view trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
 }
 
 // Printable ASCII plus tab: the format is plain text, so anything else means a wrong or corrupt file.

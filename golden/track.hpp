@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "types.hpp"
+#include "golden/types.hpp"
 
 namespace mppi {
 

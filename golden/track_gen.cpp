@@ -9,7 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "track.hpp"
+#include "golden/dynamics.hpp"
+#include "golden/track.hpp"
 
 namespace mppi {
 namespace {
@@ -77,17 +78,6 @@ bool admissible(const Polar& c, double min_radius) {
     rmax = std::max(rmax, r);
   }
   return rmax >= kMinRadiusRatio * rmin;
-}
-
-double wrap_2pi(double a) {
-  a = std::fmod(a, kTwoPi);
-  if (a < 0.0) a += kTwoPi;
-  return a >= kTwoPi ? 0.0 : a;  // -tiny + 2pi can round up to exactly 2pi
-}
-
-double wrap_pi(double a) {  // to (-pi, pi]
-  a = std::remainder(a, kTwoPi);
-  return a <= -kPi ? a + kTwoPi : a;
 }
 
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }

@@ -5,5 +5,5 @@ add_library(mppi_hls
   number_ops.cpp
   kernel.cpp
 )
-target_include_directories(mppi_hls PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(mppi_hls PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mppi_hls PUBLIC OpenMP::OpenMP_CXX)

@@ -1,5 +1,5 @@
 // The one rounding-and-overflow function and the Format helpers (hls/FIXED.md).
-#include "fixed.hpp"
+#include "hls/fixed.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,13 +1,13 @@
-#include "kernel.hpp"
+#include "hls/kernel.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
-#include "noise_datapath.hpp"
-#include "rollout_datapath.hpp"
-#include "update_datapath.hpp"
+#include "hls/noise_datapath.hpp"
+#include "hls/rollout_datapath.hpp"
+#include "hls/update_datapath.hpp"
 
 namespace mppi::hls {
 namespace {
@@ -57,14 +57,13 @@ KernelResult<T> run(const KernelParams& kp, const KernelInput& in) {
 
   // Step operands: shared by every trajectory (a register file in the RTL).
   std::vector<StepOperands<T>> ops(static_cast<std::size_t>(N));
-  const double yaw_weight = 4.0 * 3.14159265358979323846 * 3.14159265358979323846;  // 1/rad^2 -> 1/turn^2
   for (int t = 0; t < N; ++t) {
     auto& op = ops[static_cast<std::size_t>(t)];
     op.u = {input<T>(in.u[2 * t], f.control), input<T>(in.u[2 * t + 1], f.control)};
     op.ref = {input<T>(in.xref[4 * t], f.pos), input<T>(in.xref[4 * t + 1], f.pos),
               input<T>(in.xref[4 * t + 2], f.yaw), input<T>(in.xref[4 * t + 3], f.vel)};
-    const auto& q = t == N - 1 ? kp.Qf : kp.Q;
-    op.q = {num<T>(q[0], f.cost), num<T>(q[1], f.cost), num<T>(q[2] * yaw_weight, f.cost), num<T>(q[3], f.cost)};
+    const std::array<double, 4> q = step_weights(kp, t);
+    op.q = {num<T>(q[0], f.cost), num<T>(q[1], f.cost), num<T>(q[2], f.cost), num<T>(q[3], f.cost)};
   }
   const LaneState<T> start{input<T>(in.x0[0], f.pos), input<T>(in.x0[1], f.pos), input<T>(in.x0[2], f.yaw),
                            input<T>(in.x0[3], f.vel), num<T>(0.0, f.cost)};
@@ -126,38 +125,28 @@ KernelResult<T> run(const KernelParams& kp, const KernelInput& in) {
   }
   T weight_sum = lane_sum[0];
   for (int p = 1; p < P; ++p) weight_sum = add(weight_sum, lane_sum[static_cast<std::size_t>(p)], f.weight_sum);
-  const T reciprocal = divide(num<T>(1.0, f.weight_sum), weight_sum, reciprocal_format(f), f.weight_sum);
-
-  std::vector<T> du_steer(static_cast<std::size_t>(N)), du_accel(static_cast<std::size_t>(N));
-  for (int t = 0; t < N; ++t) {
-    T s0 = lane_acc[static_cast<std::size_t>(t) * 2], s1 = lane_acc[static_cast<std::size_t>(t) * 2 + 1];
-    for (int p = 1; p < P; ++p) {
-      s0 = add(s0, lane_acc[(static_cast<std::size_t>(p) * N + t) * 2], f.update);
-      s1 = add(s1, lane_acc[(static_cast<std::size_t>(p) * N + t) * 2 + 1], f.update);
+  std::vector<T> acc(lane_acc.begin(), lane_acc.begin() + 2 * N);
+  for (int p = 1; p < P; ++p)
+    for (int i = 0; i < 2 * N; ++i) {
+      T& a = acc[static_cast<std::size_t>(i)];
+      a = add(a, lane_acc[static_cast<std::size_t>(p) * 2 * N + static_cast<std::size_t>(i)], f.update);
     }
-    du_steer[static_cast<std::size_t>(t)] = normalise(kp, s0, reciprocal);
-    du_accel[static_cast<std::size_t>(t)] = normalise(kp, s1, reciprocal);
-  }
-
-  std::vector<T> u_new(static_cast<std::size_t>(2 * N));
+  std::vector<T> u(static_cast<std::size_t>(2 * N));
   for (int t = 0; t < N; ++t) {
-    const auto& op = ops[static_cast<std::size_t>(t)];
-    u_new[2 * t] = updated_control(kp, op.u[0], smoothed(kp, du_steer.data(), t), kp.steer_max);
-    u_new[2 * t + 1] = updated_control(kp, op.u[1], smoothed(kp, du_accel.data(), t), kp.accel_max);
+    u[2 * static_cast<std::size_t>(t)] = ops[static_cast<std::size_t>(t)].u[0];
+    u[2 * static_cast<std::size_t>(t) + 1] = ops[static_cast<std::size_t>(t)].u[1];
   }
+  const std::vector<T> u_new = updated_sequence(kp, acc, weight_sum, u);
 
   KernelResult<T> r;
   r.u0[0] = u_new[0];
   r.u0[1] = u_new[1];
-  r.u_next.assign(u_new.begin() + 2, u_new.end());
-  r.u_next.push_back(u_new[2 * N - 2]);
-  r.u_next.push_back(u_new[2 * N - 1]);
+  for (int i = 0; i < 2 * N; ++i) r.u_next.push_back(u_new[static_cast<std::size_t>(shifted_index(i, N))]);
   r.j_min = j_min;
   r.k_min = k_min;
   r.exp_clamped = exp_clamped;
   r.weight_sum = weight_sum;
-  const double inv_k = 1.0 / K;
-  r.health = mul(weight_sum, num<T>(inv_k, constant_format(inv_k, 24)), health_format(f));
+  r.health = health(kp, weight_sum);
   return r;
 }
 

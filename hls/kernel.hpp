@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "fixed.hpp"
-#include "kernel_params.hpp"
+#include "hls/fixed.hpp"
+#include "hls/kernel_params.hpp"
 
 namespace mppi::hls {
 

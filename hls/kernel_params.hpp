@@ -6,9 +6,11 @@
 #include <array>
 #include <cstdint>
 
-#include "fixed.hpp"
+#include "hls/fixed.hpp"
 
 namespace mppi::hls {
+
+inline constexpr double kTwoPiD = 6.283185307179586476925286766559;
 
 // Every format of the kernel. Made by make_formats() from a few per-class knobs, so the
 // precision sweep and the default are one mechanism.
@@ -70,5 +72,14 @@ struct KernelParams {
   // Throws std::invalid_argument naming the parameter (K % P != 0, N = 0, lambda <= 0, ...).
   void validate() const;
 };
+
+// The tracking weights of step t (x, y, yaw, v): Qf at the last step, Q before it, with the yaw
+// weight in 1/turn^2 (the kernel's yaw is in turns: 1/rad^2 x (2 pi)^2). The one definition the
+// kernel, the generated top level and the accuracy bounds use.
+inline std::array<double, 4> step_weights(const KernelParams& kp, int t) {
+  std::array<double, 4> q = t == kp.N - 1 ? kp.Qf : kp.Q;
+  q[2] *= kTwoPiD * kTwoPiD;
+  return q;
+}
 
 }  // namespace mppi::hls

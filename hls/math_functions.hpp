@@ -4,7 +4,7 @@
 // arguments, so `mppi precision` can sweep them. Error bounds: hls/FIXED.md and tests.
 #pragma once
 
-#include "number_ops.hpp"
+#include "hls/number_ops.hpp"
 
 namespace mppi::hls {
 
@@ -107,4 +107,4 @@ inline double divide_error_bound(Format out, bool quantised);  // a, b exactly r
 
 }  // namespace mppi::hls
 
-#include "math_functions_impl.hpp"
+#include "hls/math_functions_impl.hpp"

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "number_ops.hpp"
+#include "hls/number_ops.hpp"
 
 namespace mppi::hls {
 

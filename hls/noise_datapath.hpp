@@ -2,9 +2,9 @@
 // vectors/NOISE.md, in the kernel's formats. Templated on the number type T and word type W.
 #pragma once
 
-#include "kernel_params.hpp"
-#include "math_functions.hpp"
-#include "word_ops.hpp"
+#include "hls/kernel_params.hpp"
+#include "hls/math_functions.hpp"
+#include "hls/word_ops.hpp"
 
 namespace mppi::hls {
 

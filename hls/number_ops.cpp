@@ -1,7 +1,7 @@
 // The out-of-line parts of the Fixed overloads of number_ops.hpp: the general cases with exact
 // 128-bit intermediates (then resize_raw, the one place that rounds and saturates) and the
 // exceptions. The common cases are inline in number_ops.hpp, with the same results.
-#include "number_ops.hpp"
+#include "hls/number_ops.hpp"
 
 #include <algorithm>
 #include <stdexcept>

@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <stdexcept>
 
-#include "fixed.hpp"
+#include "hls/fixed.hpp"
 
 namespace mppi::hls {
 

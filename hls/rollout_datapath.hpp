@@ -4,13 +4,12 @@
 
 #include <array>
 
-#include "kernel_params.hpp"
-#include "math_functions.hpp"
-#include "modular.hpp"
+#include "hls/kernel_params.hpp"
+#include "hls/math_functions.hpp"
+#include "hls/modular.hpp"
 
 namespace mppi::hls {
 
-inline constexpr double kTwoPiD = 6.283185307179586476925286766559;
 
 // What a lane carries per trajectory: the state (yaw in turns) and the running cost.
 template <class T>

@@ -9,9 +9,11 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
+#include <vector>
 
-#include "kernel_params.hpp"
-#include "math_functions.hpp"
+#include "hls/kernel_params.hpp"
+#include "hls/math_functions.hpp"
 
 namespace mppi::hls {
 
@@ -64,6 +66,39 @@ template <class T>
 T updated_control(const KernelParams& kp, const T& u, const T& du, double limit) {
   const Format c = kp.fmt.control;
   return clamp(add(u, du, c), num<T>(-limit, c), num<T>(limit, c));
+}
+
+// Stage 4's tail, everything after the sums: 1/S, du_t = acc_t / S, the moving average and the
+// clamped update u_t + du_t. acc and u hold steer_t, accel_t interleaved (2N words each), and so
+// does the result. The kernel runs it; rtl_gen traces it into the tail module.
+template <class T>
+std::vector<T> updated_sequence(const KernelParams& kp, const std::vector<T>& acc, const T& S, const std::vector<T>& u) {
+  const KernelFormats& f = kp.fmt;
+  const std::size_t N = static_cast<std::size_t>(kp.N);
+  const T reciprocal = divide(num<T>(1.0, f.weight_sum), S, reciprocal_format(f), f.weight_sum);
+  std::vector<T> du_steer, du_accel;
+  for (std::size_t t = 0; t < N; ++t) {
+    du_steer.push_back(normalise(kp, acc[2 * t], reciprocal));
+    du_accel.push_back(normalise(kp, acc[2 * t + 1], reciprocal));
+  }
+  std::vector<T> u_new;
+  for (std::size_t t = 0; t < N; ++t) {
+    const int ti = static_cast<int>(t);
+    u_new.push_back(updated_control(kp, u[2 * t], smoothed(kp, du_steer.data(), ti), kp.steer_max));
+    u_new.push_back(updated_control(kp, u[2 * t + 1], smoothed(kp, du_accel.data(), ti), kp.accel_max));
+  }
+  return u_new;
+}
+
+// Word i of the next control step's warm start is word shifted_index(i) of the updated sequence:
+// shifted by one step, the last step repeated.
+inline int shifted_index(int i, int N) { return i + 2 < 2 * N ? i + 2 : 2 * N - 2 + (i & 1); }
+
+// The health output S / K: the mean weight.
+template <class T>
+T health(const KernelParams& kp, const T& S) {
+  const double inv_k = 1.0 / kp.K;
+  return mul(S, num<T>(inv_k, constant_format(inv_k, 24)), health_format(kp.fmt));
 }
 
 }  // namespace mppi::hls

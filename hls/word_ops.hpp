@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-#include "number_ops.hpp"
+#include "hls/number_ops.hpp"
 
 namespace mppi::hls {
 

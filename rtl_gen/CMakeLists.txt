@@ -2,40 +2,36 @@
 # this library holds the tracer, the IR, its passes, interpreter and text dump, the scheduler and
 # the Verilog emitter. Reads hls/ only.
 add_library(mppi_rtl_gen
-  latency_model.cpp
-  formats.cpp
-  ir.cpp
-  trace_scope.cpp
-  interpreter.cpp
-  sym.cpp
-  sym_scopes.cpp
-  rewrite.cpp
-  pass_fold.cpp
-  pass_simplify.cpp
-  pass_cse.cpp
-  pass_dce.cpp
-  pass_strength.cpp
-  passes.cpp
-  dump.cpp
-  datapaths.cpp
-  node_plan.cpp
-  delay_model.cpp
-  split_multiplies.cpp
-  schedule.cpp
-  schedule_dump.cpp
-  bit_demand.cpp
-  verilog_text.cpp
-  verilog_emitter.cpp
-  verilator_ports.cpp
-  emit_datapaths.cpp
-  accelerator.cpp
-  mutation.cpp
-  mutation_text.cpp
-  mutation_datapath.cpp
-  mutation_top.cpp
+  ir/ir.cpp
+  ir/formats.cpp
+  ir/interpreter.cpp
+  ir/dump.cpp
+  ir/node_plan.cpp
+  trace/trace_scope.cpp
+  trace/sym.cpp
+  trace/sym_scopes.cpp
+  trace/datapaths.cpp
+  passes/rewrite.cpp
+  passes/pass_fold.cpp
+  passes/pass_simplify.cpp
+  passes/pass_cse.cpp
+  passes/pass_dce.cpp
+  passes/pass_strength.cpp
+  passes/passes.cpp
+  passes/split_multiplies.cpp
+  schedule/delay_model.cpp
+  schedule/schedule.cpp
+  schedule/schedule_dump.cpp
+  schedule/latency_model.cpp
+  codegen/bit_demand.cpp
+  codegen/verilog_text.cpp
+  codegen/verilog_emitter.cpp
+  codegen/verilator_ports.cpp
+  codegen/emit_datapaths.cpp
+  codegen/accelerator.cpp
 )
-target_include_directories(mppi_rtl_gen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mppi_rtl_gen PUBLIC mppi_hls PRIVATE nlohmann_json::nlohmann_json)
+target_include_directories(mppi_rtl_gen PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mppi_rtl_gen PUBLIC mppi_hls mppi_common PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(mppi-rtl-gen-datapaths rtl_gen_main.cpp)
 target_link_libraries(mppi-rtl-gen-datapaths PRIVATE mppi_rtl_gen CLI11::CLI11)

@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <exception>
 
-#include "accelerator.hpp"
-#include "emit_datapaths.hpp"
+#include "rtl_gen/codegen/accelerator.hpp"
+#include "rtl_gen/codegen/emit_datapaths.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Generate the MPPI kernel's datapath modules (Verilog), schedules and port headers"};

@@ -89,10 +89,11 @@ if(MPPI_VERILATOR_EXE)
                -DMPPI_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DMPPI_DATAPATHS_DIR=${MPPI_DATAPATHS_DIR}
                -DMPPI_DATAPATHS_DIR_3NS=${MPPI_DATAPATHS_DIR_3NS}
                -DMPPI_RTL_GEN_LIB=$<TARGET_FILE:mppi_rtl_gen> -DMPPI_HLS_LIB=$<TARGET_FILE:mppi_hls>
+               -DMPPI_COMMON_LIB=$<TARGET_FILE:mppi_common>
                -DMPPI_SANITIZE=${MPPI_SANITIZE}
     BUILD_ALWAYS ON
     INSTALL_COMMAND ""
-    DEPENDS rtl_datapaths mppi_rtl_gen mppi_hls)
+    DEPENDS rtl_datapaths mppi_rtl_gen mppi_hls mppi_common)
   foreach(suite IN ITEMS RtlDatapaths RtlDatapaths3ns)
     foreach(m IN ITEMS Noise Rollout Weight Seed)
       add_test(NAME ${suite}.${m}
@@ -103,7 +104,7 @@ else()
   message(STATUS "verilator not found: the generated datapath modules are not lint-checked nor simulated")
 endif()
 
-# The top level mppi_accel (rtl_gen/accelerator.hpp, written into MPPI_RTL_ACCEL_DIR by the
+# The top level mppi_accel (rtl_gen/codegen/accelerator.hpp, written into MPPI_RTL_ACCEL_DIR by the
 # target rtl_accel): lint with both tools (any output fails), and the Verilated module against
 # the C simulation (test_rtl_accel, on the plugins of verilator/).
 foreach(tag IN ITEMS ci paper)

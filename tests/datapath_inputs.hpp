@@ -1,4 +1,4 @@
-// Inputs for the traced datapaths (rtl_gen/datapaths.hpp) and the bit-accurate C simulation's
+// Inputs for the traced datapaths (rtl_gen/trace/datapaths.hpp) and the bit-accurate C simulation's
 // outputs for them: random and edge-case vectors per datapath, shared by the IR tests
 // (test_rtl_ir.cpp) and the Verilated modules' tests (test_rtl_datapaths.cpp).
 #pragma once
@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "datapaths.hpp"
-#include "interpreter.hpp"
-#include "noise_datapath.hpp"
-#include "rollout_datapath.hpp"
-#include "update_datapath.hpp"
+#include "hls/noise_datapath.hpp"
+#include "hls/rollout_datapath.hpp"
+#include "hls/update_datapath.hpp"
+#include "rtl_gen/ir/interpreter.hpp"
+#include "rtl_gen/trace/datapaths.hpp"
 
 namespace mppi::test_inputs {
 
@@ -143,7 +143,7 @@ inline Case rollout_case(const std::string& label, const hls::KernelParams& kp) 
   c.edges = c.inputs.size();
   // Realistic: positions within +-100 m, any yaw, v in [-1, 10], controls within their limits,
   // references near the car, the kernel's weights or random ones, noise within +-8.
-  const double yaw_weight = 4.0 * 3.14159265358979323846 * 3.14159265358979323846;
+  const double yaw_weight = hls::step_weights(kp, 0)[2];  // the kernel's, 1/turn^2
   for (std::size_t i = 0; i < kRandom; ++i) {
     const double x = gen.uniform(-100, 100), y = gen.uniform(-100, 100);
     const bool kernel_q = gen.uniform(0, 1) < 0.5;
@@ -154,7 +154,7 @@ inline Case rollout_case(const std::string& label, const hls::KernelParams& kp) 
                         gen.uniform_raw(f.yaw), gen.raw(gen.uniform(0, 10), f.vel),
                         gen.raw(kernel_q ? kp.Q[0] : gen.uniform(0, 100), f.cost),
                         gen.raw(kernel_q ? kp.Q[1] : gen.uniform(0, 100), f.cost),
-                        gen.raw(kernel_q ? kp.Q[2] * yaw_weight : gen.uniform(0, 100), f.cost),
+                        gen.raw(kernel_q ? yaw_weight : gen.uniform(0, 100), f.cost),
                         gen.raw(kernel_q ? kp.Q[3] : gen.uniform(0, 100), f.cost), gen.raw(gen.uniform(-8, 8), f.noise),
                         gen.raw(gen.uniform(-8, 8), f.noise)});
   }

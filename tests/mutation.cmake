@@ -1,7 +1,7 @@
-# Fault injection (rtl_gen/mutation.hpp, ci/mutation.sh): the generator's own tests, and
+# Fault injection (mutation/mutation.hpp, ci/mutation.sh): the generator's own tests, and
 # Mutation.Smoke: three fixed mutants of different kinds, each built as a model plugin and
 # killed by a short RTL regression (tests/mutation/smoke.sh).
-mppi_test(test_mutation SOURCES test_mutation.cpp LIBS mppi_rtl_gen)
+mppi_test(test_mutation SOURCES test_mutation.cpp LIBS mppi_mutation mppi_rtl_gen)
 target_compile_definitions(test_mutation PRIVATE MPPI_RTL_ACCEL_DIR="${MPPI_RTL_ACCEL_DIR}")
 add_dependencies(test_mutation rtl_accel)  # the generated paper design it mutates
 

@@ -19,13 +19,13 @@
 #include <utility>
 #include <vector>
 
-#include "closed_loop.hpp"
-#include "kernel_params.hpp"
-#include "mppi_solver.hpp"
-#include "params.hpp"
-#include "text_input.hpp"
-#include "track.hpp"
-#include "transaction_file.hpp"
+#include "common/text_input.hpp"
+#include "golden/closed_loop.hpp"
+#include "golden/mppi_solver.hpp"
+#include "golden/params.hpp"
+#include "golden/track.hpp"
+#include "hls/kernel_params.hpp"
+#include "vectors/transaction_file.hpp"
 
 namespace mppi {
 namespace {

@@ -3,10 +3,10 @@
 
 #include <set>
 
-#include "closed_loop.hpp"
-#include "experiment.hpp"
-#include "mppi_solver.hpp"
-#include "reference.hpp"
+#include "golden/closed_loop.hpp"
+#include "golden/experiment.hpp"
+#include "golden/mppi_solver.hpp"
+#include "golden/reference.hpp"
 
 using namespace mppi;
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "dynamics.hpp"
+#include "golden/dynamics.hpp"
 
 using namespace mppi;
 

@@ -1,7 +1,7 @@
 // Moving average and Savitzky-Golay on known sequences, edges included.
 #include <gtest/gtest.h>
 
-#include "filters.hpp"
+#include "golden/filters.hpp"
 
 using namespace mppi;
 

@@ -10,8 +10,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "fixed.hpp"
-#include "number_ops.hpp"
+#include "hls/fixed.hpp"
+#include "hls/number_ops.hpp"
 
 namespace mppi::hls {
 namespace {

@@ -7,12 +7,12 @@
 #include <iostream>
 #include <random>
 
-#include "csim_accuracy.hpp"
-#include "csim_controller.hpp"
-#include "mppi_solver.hpp"
-#include "noise.hpp"
-#include "noise_datapath.hpp"
-#include "transaction_file.hpp"
+#include "apps/csim/csim_accuracy.hpp"
+#include "apps/csim/csim_controller.hpp"
+#include "golden/mppi_solver.hpp"
+#include "golden/noise.hpp"
+#include "hls/noise_datapath.hpp"
+#include "vectors/transaction_file.hpp"
 
 using namespace mppi;
 

@@ -2,7 +2,7 @@
 // more lanes give fewer cycles, and a bad lane count is rejected.
 #include <gtest/gtest.h>
 
-#include "latency_model.hpp"
+#include "rtl_gen/schedule/latency_model.hpp"
 
 using namespace mppi::rtl;
 

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "fixed.hpp"
-#include "math_functions.hpp"
-#include "number_ops.hpp"
+#include "hls/fixed.hpp"
+#include "hls/math_functions.hpp"
+#include "hls/number_ops.hpp"
 
 namespace mppi::hls {
 namespace {

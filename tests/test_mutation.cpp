@@ -1,4 +1,4 @@
-// The mutant generator (rtl_gen/mutation.hpp): on hand-written lines of the emitter's and the
+// The mutant generator (mutation/mutation.hpp): on hand-written lines of the emitter's and the
 // template's shapes, each kind's exact rewrite; on the generated paper design, every kind and
 // stage present, a deterministic choice per seed, each mutant one changed line of one file,
 // unique signatures, rejected sites replaced.
@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "mutation.hpp"
+#include "mutation/mutation.hpp"
 
 using namespace mppi::rtl;
 namespace fs = std::filesystem;

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "noise.hpp"
+#include "golden/noise.hpp"
 
 using namespace mppi::noise;
 

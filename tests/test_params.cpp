@@ -3,7 +3,7 @@
 
 #include <fstream>
 
-#include "params.hpp"
+#include "golden/params.hpp"
 
 using namespace mppi;
 

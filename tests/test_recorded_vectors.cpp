@@ -3,8 +3,8 @@
 // Debian 12's glibc; a different libm may differ in the last bits of log/sin/cos/tan).
 #include <gtest/gtest.h>
 
-#include "mppi_solver.hpp"
-#include "transaction_file.hpp"
+#include "golden/mppi_solver.hpp"
+#include "vectors/transaction_file.hpp"
 
 using namespace mppi;
 

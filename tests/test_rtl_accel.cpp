@@ -1,4 +1,4 @@
-// The generated top level mppi_accel (rtl_gen/accelerator.hpp, in the build tree), Verilated at
+// The generated top level mppi_accel (rtl_gen/codegen/accelerator.hpp, in the build tree), Verilated at
 // profile ci (K = 64, N = 8, P = 2) and paper (K = 512, N = 16, P = 4), driven through its
 // ap_ctrl_hs and ap_memory ports like a Vitis kernel: the testbench serves x0, u_in and xref
 // with read latency 1, collects the u_out writes and the scalars at ap_done, and requires them
@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "accel_model.hpp"
-#include "csim_controller.hpp"
-#include "kernel.hpp"
-#include "transaction_file.hpp"
+#include "apps/csim/csim_controller.hpp"
+#include "hls/kernel.hpp"
+#include "vectors/transaction_file.hpp"
+#include "verilator/accel_model.hpp"
 
 using namespace mppi;
 

@@ -11,17 +11,17 @@
 #include <string>
 #include <vector>
 
-#include "datapath_inputs.hpp"
-#include "emit_datapaths.hpp"
-#include "interpreter.hpp"
 #include "noise_3ns_ports.h"
 #include "noise_ports.h"
 #include "rollout_3ns_ports.h"
 #include "rollout_ports.h"
+#include "rtl_gen/codegen/emit_datapaths.hpp"
+#include "rtl_gen/codegen/verilog_emitter.hpp"
+#include "rtl_gen/ir/interpreter.hpp"
 #include "seed_3ns_ports.h"
 #include "seed_ports.h"
+#include "tests/datapath_inputs.hpp"
 #include "verilated.h"
-#include "verilog_emitter.hpp"
 #include "weight_3ns_ports.h"
 #include "weight_ports.h"
 

@@ -12,15 +12,15 @@
 #include <type_traits>
 #include <vector>
 
-#include "datapath_inputs.hpp"
-#include "datapaths.hpp"
-#include "dump.hpp"
-#include "interpreter.hpp"
-#include "noise_datapath.hpp"
-#include "passes.hpp"
-#include "rollout_datapath.hpp"
-#include "sym.hpp"
-#include "update_datapath.hpp"
+#include "hls/noise_datapath.hpp"
+#include "hls/rollout_datapath.hpp"
+#include "hls/update_datapath.hpp"
+#include "rtl_gen/ir/dump.hpp"
+#include "rtl_gen/ir/interpreter.hpp"
+#include "rtl_gen/passes/passes.hpp"
+#include "rtl_gen/trace/datapaths.hpp"
+#include "rtl_gen/trace/sym.hpp"
+#include "tests/datapath_inputs.hpp"
 
 using namespace mppi;
 using rtl::i128;

@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "datapath_inputs.hpp"
-#include "delay_model.hpp"
-#include "emit_datapaths.hpp"
-#include "interpreter.hpp"
-#include "schedule.hpp"
-#include "split_multiplies.hpp"
+#include "rtl_gen/codegen/emit_datapaths.hpp"
+#include "rtl_gen/ir/interpreter.hpp"
+#include "rtl_gen/passes/split_multiplies.hpp"
+#include "rtl_gen/schedule/delay_model.hpp"
+#include "rtl_gen/schedule/schedule.hpp"
+#include "tests/datapath_inputs.hpp"
 
 using namespace mppi;
 using rtl::i128;

@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "dynamics.hpp"
-#include "mppi_solver.hpp"
-#include "noise.hpp"
+#include "golden/dynamics.hpp"
+#include "golden/mppi_solver.hpp"
+#include "golden/noise.hpp"
 
 using namespace mppi;
 

@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "accel_environment.hpp"
-#include "csim_controller.hpp"
-#include "random_transactions.hpp"
-#include "regression.hpp"
-#include "transaction_file.hpp"
+#include "apps/csim/csim_controller.hpp"
+#include "apps/testbench/accel_environment.hpp"
+#include "apps/testbench/random_transactions.hpp"
+#include "apps/testbench/regression.hpp"
+#include "vectors/transaction_file.hpp"
 
 using namespace mppi;
 namespace fs = std::filesystem;

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "svg_plot.hpp"
-#include "track.hpp"
+#include "golden/svg_plot.hpp"
+#include "golden/track.hpp"
 
 namespace mppi {
 namespace {

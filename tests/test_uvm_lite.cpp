@@ -19,21 +19,21 @@
 #include "Vtiny_adder_bug2.h"
 #include "Vtiny_adder_bug3.h"
 #include "Vtiny_adder_bug4.h"
-#include "ap_ctrl_hs.hpp"
-#include "ap_memory.hpp"
-#include "atomic_file.hpp"
-#include "cosim_report.hpp"
-#include "coverage.hpp"
-#include "driver.hpp"
-#include "environment.hpp"
-#include "model_harness.hpp"
-#include "monitor.hpp"
-#include "report_server.hpp"
-#include "scalar.hpp"
-#include "scoreboard.hpp"
-#include "sequence.hpp"
-#include "test.hpp"
-#include "vitis_buses.hpp"
+#include "common/atomic_file.hpp"
+#include "uvm_lite/ap_ctrl_hs.hpp"
+#include "uvm_lite/ap_memory.hpp"
+#include "uvm_lite/cosim_report.hpp"
+#include "uvm_lite/coverage.hpp"
+#include "uvm_lite/driver.hpp"
+#include "uvm_lite/environment.hpp"
+#include "uvm_lite/monitor.hpp"
+#include "uvm_lite/report_server.hpp"
+#include "uvm_lite/scalar.hpp"
+#include "uvm_lite/scoreboard.hpp"
+#include "uvm_lite/sequence.hpp"
+#include "uvm_lite/test.hpp"
+#include "uvm_lite/vitis_buses.hpp"
+#include "verilator/model_harness.hpp"
 
 namespace fs = std::filesystem;
 namespace uvm = mppi::uvm;
@@ -518,7 +518,7 @@ TEST(UvmLiteSequence, VectorFileAndGenerator) {
   EXPECT_EQ(v.next()->id, 1u);
   EXPECT_FALSE(v.next().has_value());
   const fs::path dir = temp_dir("sequence");
-  uvm::write_atomic((dir / "items.txt").string(), "3\n9\n");
+  mppi::write_file_atomic((dir / "items.txt").string(), "3\n9\n");
   auto f = uvm::Sequence<AdderItem>::from_file((dir / "items.txt").string(),
                                                [](std::istream& in) -> std::optional<AdderItem> {
                                                  AdderItem it;
@@ -530,7 +530,7 @@ TEST(UvmLiteSequence, VectorFileAndGenerator) {
   EXPECT_EQ(second->offset, 9u);
   EXPECT_EQ(second->id, 1u);
   EXPECT_FALSE(f.next().has_value());
-  EXPECT_THROW(uvm::write_atomic((dir / "missing" / "x.txt").string(), "x"), std::runtime_error);
+  EXPECT_THROW(mppi::write_file_atomic((dir / "missing" / "x.txt").string(), "x"), std::runtime_error);
   EXPECT_FALSE(fs::exists(dir / "missing"));
   fs::remove_all(dir);
 }

@@ -5,7 +5,7 @@
 #include <random>
 #include <sstream>
 
-#include "transaction_file.hpp"
+#include "vectors/transaction_file.hpp"
 
 using namespace mppi;
 using namespace mppi::vectors;

@@ -14,9 +14,9 @@
 #include <utility>
 #include <vector>
 
-#include "component.hpp"
-#include "report_server.hpp"
-#include "sequence_item.hpp"
+#include "uvm_lite/component.hpp"
+#include "uvm_lite/report_server.hpp"
+#include "uvm_lite/sequence_item.hpp"
 
 namespace mppi::uvm {
 

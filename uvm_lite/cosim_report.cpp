@@ -1,27 +1,14 @@
-#include "cosim_report.hpp"
+#include "uvm_lite/cosim_report.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <set>
 #include <sstream>
 
-#include "atomic_file.hpp"
+#include "common/atomic_file.hpp"
+#include "common/text.hpp"
 
 namespace mppi::uvm {
-
-std::string xml_escape(const std::string& s) {
-  std::string r;
-  for (char c : s) {
-    switch (c) {
-      case '&': r += "&amp;"; break;
-      case '<': r += "&lt;"; break;
-      case '>': r += "&gt;"; break;
-      case '"': r += "&quot;"; break;
-      default: r += c;
-    }
-  }
-  return r;
-}
 
 namespace {
 
@@ -172,9 +159,9 @@ std::string CosimReport::junit(const std::string& suite) const {
 }
 
 void CosimReport::write(const std::string& prefix, const std::string& suite) const {
-  write_atomic(prefix + ".txt", text());
-  write_atomic(prefix + ".csv", csv());
-  write_atomic(prefix + ".xml", junit(suite));
+  write_file_atomic(prefix + ".txt", text());
+  write_file_atomic(prefix + ".csv", csv());
+  write_file_atomic(prefix + ".xml", junit(suite));
 }
 
 }  // namespace mppi::uvm

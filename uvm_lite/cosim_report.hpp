@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "ap_ctrl_hs.hpp"
-#include "report_server.hpp"
+#include "uvm_lite/ap_ctrl_hs.hpp"
+#include "uvm_lite/report_server.hpp"
 
 namespace mppi::uvm {
 
@@ -21,9 +21,6 @@ struct CycleStats {
   std::uint64_t max = 0;
 };
 CycleStats stats_of(const std::vector<std::uint64_t>& values);
-
-// Text for an XML attribute or element (& < > " escaped): for JUnit files written elsewhere too.
-std::string xml_escape(const std::string& s);
 
 class CosimReport {
  public:

@@ -1,11 +1,11 @@
-#include "coverage.hpp"
+#include "uvm_lite/coverage.hpp"
 
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
-#include "atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace mppi::uvm {
 namespace {
@@ -190,8 +190,8 @@ std::string CoverageCollector::json() const {
 }
 
 void CoverageCollector::write(const std::string& text_path, const std::string& json_path) const {
-  write_atomic(text_path, text());
-  write_atomic(json_path, json());
+  write_file_atomic(text_path, text());
+  write_file_atomic(json_path, json());
 }
 
 }  // namespace mppi::uvm

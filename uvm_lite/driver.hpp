@@ -7,8 +7,8 @@
 #include <string>
 #include <utility>
 
-#include "component.hpp"
-#include "sequence.hpp"
+#include "uvm_lite/component.hpp"
+#include "uvm_lite/sequence.hpp"
 
 namespace mppi::uvm {
 

@@ -1,4 +1,4 @@
-#include "environment.hpp"
+#include "uvm_lite/environment.hpp"
 
 #include <string>
 

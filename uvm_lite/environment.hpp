@@ -7,8 +7,8 @@
 #include <optional>
 #include <vector>
 
-#include "component.hpp"
-#include "report_server.hpp"
+#include "uvm_lite/component.hpp"
+#include "uvm_lite/report_server.hpp"
 
 namespace mppi::uvm {
 

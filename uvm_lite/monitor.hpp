@@ -5,7 +5,7 @@
 #include <string>
 #include <utility>
 
-#include "component.hpp"
+#include "uvm_lite/component.hpp"
 
 namespace mppi::uvm {
 

@@ -1,4 +1,4 @@
-#include "report_server.hpp"
+#include "uvm_lite/report_server.hpp"
 
 #include <iostream>
 #include <sstream>

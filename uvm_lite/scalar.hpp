@@ -11,8 +11,8 @@
 #include <utility>
 #include <vector>
 
-#include "component.hpp"
-#include "sequence_item.hpp"
+#include "uvm_lite/component.hpp"
+#include "uvm_lite/sequence_item.hpp"
 
 namespace mppi::uvm {
 

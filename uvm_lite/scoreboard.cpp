@@ -1,4 +1,4 @@
-#include "scoreboard.hpp"
+#include "uvm_lite/scoreboard.hpp"
 
 #include <sstream>
 

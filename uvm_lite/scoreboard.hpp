@@ -10,9 +10,9 @@
 #include <string>
 #include <utility>
 
-#include "component.hpp"
-#include "report_server.hpp"
-#include "sequence_item.hpp"
+#include "uvm_lite/component.hpp"
+#include "uvm_lite/report_server.hpp"
+#include "uvm_lite/sequence_item.hpp"
 
 namespace mppi::uvm {
 

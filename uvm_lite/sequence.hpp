@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "sequence_item.hpp"
+#include "uvm_lite/sequence_item.hpp"
 
 namespace mppi::uvm {
 

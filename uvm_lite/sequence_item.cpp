@@ -1,4 +1,4 @@
-#include "sequence_item.hpp"
+#include "uvm_lite/sequence_item.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "test.hpp"
+#include "uvm_lite/test.hpp"
 
 #include <exception>
 

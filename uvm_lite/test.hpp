@@ -7,8 +7,8 @@
 #include <string>
 #include <utility>
 
-#include "environment.hpp"
-#include "report_server.hpp"
+#include "uvm_lite/environment.hpp"
+#include "uvm_lite/report_server.hpp"
 
 namespace mppi::uvm {
 

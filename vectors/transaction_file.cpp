@@ -1,7 +1,7 @@
-#include "transaction_file.hpp"
+#include "vectors/transaction_file.hpp"
 
-#include "atomic_file.hpp"
-#include "text_input.hpp"
+#include "common/atomic_file.hpp"
+#include "common/text_input.hpp"
 
 #include <algorithm>
 #include <charconv>

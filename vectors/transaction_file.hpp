@@ -5,8 +5,8 @@
 #include <string_view>
 #include <vector>
 
-#include "controller.hpp"
-#include "params.hpp"
+#include "golden/controller.hpp"
+#include "golden/params.hpp"
 
 namespace mppi::vectors {
 

@@ -52,7 +52,7 @@ function(mppi_verilate)
     add_library(${V_TARGET} STATIC)
     # Generated code is not ours to keep -Wextra clean.
     target_compile_options(${V_TARGET} PRIVATE -w)
-    target_include_directories(${V_TARGET} PUBLIC ${PROJECT_SOURCE_DIR}/verilator)
+    target_include_directories(${V_TARGET} PUBLIC ${PROJECT_SOURCE_DIR})
     target_link_libraries(${V_TARGET} PUBLIC Threads::Threads)
     target_compile_definitions(${V_TARGET} PUBLIC MPPI_TRACE_FST=${fst}
                                MPPI_TRACE_DEPTH=${MPPI_TRACE_DEPTH})
@@ -117,7 +117,7 @@ add_custom_target(accel_plugins ALL DEPENDS ${_plugins})
 add_dependencies(accel_plugins rtl_accel)
 
 add_library(mppi_accel_loader accel_loader.cpp)
-target_include_directories(mppi_accel_loader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(mppi_accel_loader PUBLIC ${PROJECT_SOURCE_DIR})
 list(JOIN _designs "," _designs_text)
 target_compile_definitions(mppi_accel_loader PRIVATE MPPI_ACCEL_PLUGIN_DIR="${MPPI_ACCEL_PLUGIN_DIR}"
                            MPPI_ACCEL_DESIGNS="${_designs_text}")

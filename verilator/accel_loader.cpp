@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "accel_model.hpp"
+#include "verilator/accel_model.hpp"
 
 namespace mppi::vl {
 

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "x_random_args.hpp"
+#include "verilator/x_random_args.hpp"
 
 namespace mppi::vl {
 
@@ -34,15 +34,23 @@ struct AccelPins {
   bool u0_steer_ap_vld = false, u0_accel_ap_vld = false;
 };
 
-// What the build knows of the design: its sizes and the generator's cycle counts (0 when the
-// Verilog came from elsewhere without an info header).
+// The clock assumed for Verilog from elsewhere, whose info header does not give one: the
+// generator's target (5 ns).
+inline constexpr double kAssumedClockMhz = 200.0;
+
+// What the build knows of the design: its sizes, clock and the generator's cycle counts (0 when
+// the Verilog came from elsewhere without an info header).
 struct AccelInfo {
   std::string design;  // e.g. "paper", or the RTL directory
   int K = 0, N = 0, P = 0, G = 0;
   long long cycles = 0;        // the generated FSM's ap_start -> ap_done
   long long model_cycles = 0;  // rtl_gen's latency model
+  double clock_mhz = kAssumedClockMhz;  // the clock the design was generated for
   bool fst = false;            // traces are FST (else VCD)
   int threads = 1;             // Verilator --threads
+  // The lane count for the C simulation's parameters: the design's, or any (4) when unknown,
+  // since the kernel's results do not depend on it (hls/update_datapath.hpp).
+  int lanes() const { return P > 0 ? P : 4; }
 };
 
 class AccelModel {

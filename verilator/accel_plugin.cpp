@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "Vmppi_accel.h"
-#include "accel_model.hpp"
-#include "model_harness.hpp"
+#include "verilator/accel_model.hpp"
+#include "verilator/model_harness.hpp"
 
 #ifdef MPPI_ACCEL_INFO_HEADER
 #include MPPI_ACCEL_INFO_HEADER
@@ -35,6 +35,7 @@ AccelInfo design_info() {
   i.G = MPPI_ACCEL_INFO::kG;
   i.cycles = MPPI_ACCEL_INFO::kCycles;
   i.model_cycles = MPPI_ACCEL_INFO::kModelCycles;
+  i.clock_mhz = MPPI_ACCEL_INFO::kClockMhz;
 #endif
   i.fst = MPPI_TRACE_FST != 0;
   i.threads = MPPI_ACCEL_THREADS;

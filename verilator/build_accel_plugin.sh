@@ -67,7 +67,7 @@ if ! make -C "$work/obj" -f Vmppi_accel.mk -j "$jobs" OPT_FAST="-fPIC $opt" OPT_
 fi
 runtime=()
 for g in $globals; do runtime+=("$work/obj/$g"); done
-if ! ${CXX:-g++} -std=c++20 -shared -fPIC -O2 -w "${defs[@]}" -I"$here" -I"$work/obj" -isystem "$vroot/include" \
+if ! ${CXX:-g++} -std=c++20 -shared -fPIC -O2 -w "${defs[@]}" -I"$here/.." -I"$work/obj" -isystem "$vroot/include" \
       -isystem "$vroot/include/vltstd" "$here/accel_plugin.cpp" "$work/obj/Vmppi_accel__ALL.a" "${runtime[@]}" \
       -pthread -lz -o "$out_abs.tmp" >>"$log" 2>&1; then
   echo "build_accel_plugin.sh: linking the plugin failed (log: $log)" >&2

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include <verilated.h>
-#include "x_random_args.hpp"
+#include "verilator/x_random_args.hpp"
 #if MPPI_TRACE_FST
 #include <verilated_fst_c.h>
 #else

@@ -1,10 +1,10 @@
-#include "accel_environment.hpp"
+#include "apps/testbench/accel_environment.hpp"
 
 #include <algorithm>
 #include <initializer_list>
 #include <stdexcept>
 
-#include "update_datapath.hpp"
+#include "hls/update_datapath.hpp"
 
 namespace mppi::tb {
 

@@ -14,16 +14,16 @@
 #include <string>
 #include <vector>
 
-#include "accel_model.hpp"
-#include "accel_transaction.hpp"
-#include "ap_ctrl_hs.hpp"
-#include "ap_memory.hpp"
-#include "environment.hpp"
-#include "golden_check.hpp"
-#include "mppi_coverage.hpp"
-#include "scalar.hpp"
-#include "scoreboard.hpp"
-#include "vitis_buses.hpp"
+#include "apps/testbench/accel_transaction.hpp"
+#include "apps/testbench/golden_check.hpp"
+#include "apps/testbench/mppi_coverage.hpp"
+#include "uvm_lite/ap_ctrl_hs.hpp"
+#include "uvm_lite/ap_memory.hpp"
+#include "uvm_lite/environment.hpp"
+#include "uvm_lite/scalar.hpp"
+#include "uvm_lite/scoreboard.hpp"
+#include "uvm_lite/vitis_buses.hpp"
+#include "verilator/accel_model.hpp"
 
 namespace mppi::tb {
 

@@ -1,6 +1,6 @@
-#include "accel_transaction.hpp"
+#include "apps/testbench/accel_transaction.hpp"
 
-#include "update_datapath.hpp"
+#include "hls/update_datapath.hpp"
 
 namespace mppi::tb {
 

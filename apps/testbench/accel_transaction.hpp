@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "controller.hpp"
-#include "kernel.hpp"
-#include "sequence_item.hpp"
+#include "golden/controller.hpp"
+#include "hls/kernel.hpp"
+#include "uvm_lite/sequence_item.hpp"
 
 namespace mppi::tb {
 

@@ -1,4 +1,4 @@
-#include "golden_check.hpp"
+#include "apps/testbench/golden_check.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -6,9 +6,9 @@
 
 #include <optional>
 
-#include "accel_transaction.hpp"
-#include "csim_accuracy.hpp"
-#include "scoreboard.hpp"
+#include "apps/csim/csim_accuracy.hpp"
+#include "apps/testbench/accel_transaction.hpp"
+#include "uvm_lite/scoreboard.hpp"
 
 namespace mppi::tb {
 

@@ -1,10 +1,10 @@
-#include "mppi_coverage.hpp"
+#include "apps/testbench/mppi_coverage.hpp"
 
 #include <cmath>
 #include <limits>
 #include <string>
 
-#include "number_ops.hpp"
+#include "hls/number_ops.hpp"
 
 namespace mppi::tb {
 

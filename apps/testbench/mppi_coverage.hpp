@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "accel_transaction.hpp"
-#include "coverage.hpp"
+#include "apps/testbench/accel_transaction.hpp"
+#include "uvm_lite/coverage.hpp"
 
 namespace mppi::tb {
 

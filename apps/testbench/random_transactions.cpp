@@ -1,9 +1,9 @@
-#include "random_transactions.hpp"
+#include "apps/testbench/random_transactions.hpp"
 
 #include <cmath>
 #include <random>
 
-#include "mppi_solver.hpp"
+#include "golden/mppi_solver.hpp"
 
 namespace mppi::tb {
 

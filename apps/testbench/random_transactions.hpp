@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "transaction_file.hpp"
+#include "vectors/transaction_file.hpp"
 
 namespace mppi::tb {
 

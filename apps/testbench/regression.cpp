@@ -1,4 +1,4 @@
-#include "regression.hpp"
+#include "apps/testbench/regression.hpp"
 
 #include <omp.h>
 
@@ -14,14 +14,15 @@
 #include <stdexcept>
 #include <thread>
 
-#include "accel_environment.hpp"
-#include "atomic_file.hpp"
-#include "cosim_report.hpp"
-#include "csim_controller.hpp"
-#include "report_server.hpp"
-#include "test.hpp"
-#include "random_transactions.hpp"
-#include "transaction_file.hpp"
+#include "apps/csim/csim_controller.hpp"
+#include "apps/testbench/accel_environment.hpp"
+#include "apps/testbench/random_transactions.hpp"
+#include "common/atomic_file.hpp"
+#include "common/text.hpp"
+#include "uvm_lite/cosim_report.hpp"
+#include "uvm_lite/report_server.hpp"
+#include "uvm_lite/test.hpp"
+#include "vectors/transaction_file.hpp"
 
 namespace mppi::tb {
 
@@ -50,7 +51,7 @@ class FileTest final : public uvm::Test {
     model_ = vl::load_accel_model(vl::accel_plugin_path(design_), args);
     if (trace_) model_->trace_window(trace_->file, trace_->from, trace_->to);
     clock_ = std::make_unique<AccelClock>(*model_);
-    const int lanes = model_->info().P > 0 ? model_->info().P : 4;
+    const int lanes = model_->info().lanes();
     const hls::KernelParams kp = kernel_params(file_.params, lanes);
     env_ = std::make_unique<AccelEnvironment>(*model_, *clock_, reports(), kp, AccelEnvironment::Config{o_.watchdog, true});
     const auto t0 = Clock::now();
@@ -146,8 +147,6 @@ std::string first_error(const FileResult& f, std::optional<std::uint64_t> txn) {
     if (m.severity >= uvm::Severity::error && (!txn || m.txn == txn)) return "[" + m.id + "] " + m.text;
   return "";
 }
-
-using uvm::xml_escape;
 
 std::string junit(const std::vector<FileResult>& files, double clock_mhz) {
   std::ostringstream s;
@@ -285,7 +284,7 @@ RegressionSummary run_regression(const RegressionOptions& o, std::ostream& out) 
     throw std::runtime_error("design '" + info.design + "' is built for K=" + std::to_string(info.K) + " N=" +
                              std::to_string(info.N) + ", the vectors in " + o.vectors + " have K=" +
                              std::to_string(params.K) + " N=" + std::to_string(params.N));
-  const double clock_mhz = 200.0;
+  const double clock_mhz = info.clock_mhz;
 
   out << "regress: " << tests.size() << " test(s) from " << (o.tests == "none" ? std::string("the generator") : o.vectors)
       << (o.random_tests > 0 && o.tests != "none" ? " and the generator" : "") << " on design '" << info.design << "'";
@@ -350,7 +349,7 @@ RegressionSummary run_regression(const RegressionOptions& o, std::ostream& out) 
   std::vector<uvm::TxnTiming> timings;
   uvm::ReportServer merged(nullptr);
   std::uint64_t offset = 0, id = 0;
-  const hls::KernelParams kp0 = kernel_params(params, info.P > 0 ? info.P : 4);
+  const hls::KernelParams kp0 = kernel_params(params, info.lanes());
   MppiCoverage coverage(kp0);
   for (const auto& f : results) {
     for (const auto& t : f.records) {

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "params.hpp"
+#include "golden/params.hpp"
 
 namespace mppi::tb {
 

@@ -1,9 +1,9 @@
-#include "rtl_controller.hpp"
+#include "apps/testbench/rtl_controller.hpp"
 
 #include <stdexcept>
 
-#include "csim_controller.hpp"
-#include "regression.hpp"
+#include "apps/csim/csim_controller.hpp"
+#include "apps/testbench/regression.hpp"
 
 namespace mppi::tb {
 
@@ -11,7 +11,7 @@ RtlController::RtlController(const Params& p, const std::string& design) {
   model_ = vl::load_accel_model(vl::accel_plugin_path(design == "auto" ? design_for(p.K, p.N) : design));
   clock_ = std::make_unique<AccelClock>(*model_);
   reports_ = std::make_unique<uvm::ReportServer>(nullptr);
-  kp_ = kernel_params(p, model_->info().P > 0 ? model_->info().P : 4);
+  kp_ = kernel_params(p, model_->info().lanes());
   env_ = std::make_unique<AccelEnvironment>(*model_, *clock_, *reports_, kp_, AccelEnvironment::Config{});
   env_->reset_phase(4);
 }
@@ -41,7 +41,9 @@ StepOutput RtlController::solve(const StepInput& in) {
 }
 
 Counters RtlController::counters() const {
-  return {{"rtl.steps", steps_}, {"rtl.cycles", cycles_}};
+  // Picoseconds at the design's clock, so that a summed counter still gives the time per step.
+  const auto ps = static_cast<std::uint64_t>(static_cast<double>(cycles_) * 1e6 / model_->info().clock_mhz + 0.5);
+  return {{"rtl.steps", steps_}, {"rtl.cycles", cycles_}, {"rtl.ps", ps}};
 }
 
 }  // namespace mppi::tb

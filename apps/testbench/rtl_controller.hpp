@@ -1,15 +1,16 @@
 // RtlController: the Verilated accelerator in the closed loop. Each solve is one transaction
 // through AccelEnvironment, so every step is also checked bit for bit against the C simulation
 // (a mismatch ends the run with the scoreboard's report); the plant then gets the RTL's outputs.
-// Counters (summed over runs by the experiment): rtl.steps, rtl.cycles (ap_start -> ap_done).
+// Counters (summed over runs by the experiment): rtl.steps, rtl.cycles (ap_start -> ap_done),
+// rtl.ps (those cycles at the design's clock, in picoseconds).
 #pragma once
 
 #include <memory>
 #include <string>
 
-#include "accel_environment.hpp"
-#include "controller.hpp"
-#include "params.hpp"
+#include "apps/testbench/accel_environment.hpp"
+#include "golden/controller.hpp"
+#include "golden/params.hpp"
 
 namespace mppi::tb {
 

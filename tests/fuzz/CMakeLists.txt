@@ -8,13 +8,14 @@ endif()
 set(mppi_fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
                     -fno-omit-frame-pointer -g)
 add_library(mppi_fuzz_parsers STATIC
-  ${PROJECT_SOURCE_DIR}/golden/atomic_file.cpp
+  ${PROJECT_SOURCE_DIR}/common/atomic_file.cpp
+  ${PROJECT_SOURCE_DIR}/common/text.cpp
+  ${PROJECT_SOURCE_DIR}/common/text_input.cpp
   ${PROJECT_SOURCE_DIR}/golden/params.cpp
-  ${PROJECT_SOURCE_DIR}/golden/text_input.cpp
   ${PROJECT_SOURCE_DIR}/golden/track.cpp
   ${PROJECT_SOURCE_DIR}/vectors/transaction_file.cpp
 )
-target_include_directories(mppi_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR}/golden ${PROJECT_SOURCE_DIR}/vectors)
+target_include_directories(mppi_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mppi_fuzz_parsers PUBLIC Eigen3::Eigen)
 target_compile_options(mppi_fuzz_parsers PUBLIC ${mppi_fuzz_flags})
 

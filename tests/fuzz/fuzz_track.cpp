@@ -8,8 +8,8 @@
 #include <string>
 #include <string_view>
 
-#include "fuzz_check.hpp"
-#include "track.hpp"
+#include "golden/track.hpp"
+#include "tests/fuzz/fuzz_check.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   constexpr std::string_view kName = "fuzz.csv";

@@ -7,8 +7,8 @@
 #include <string>
 #include <string_view>
 
-#include "fuzz_check.hpp"
-#include "transaction_file.hpp"
+#include "tests/fuzz/fuzz_check.hpp"
+#include "vectors/transaction_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   constexpr std::string_view kName = "fuzz.txt";

@@ -9,7 +9,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
-foreach(v MPPI_SOURCE_DIR MPPI_DATAPATHS_DIR MPPI_DATAPATHS_DIR_3NS MPPI_RTL_GEN_LIB MPPI_HLS_LIB)
+foreach(v MPPI_SOURCE_DIR MPPI_DATAPATHS_DIR MPPI_DATAPATHS_DIR_3NS MPPI_RTL_GEN_LIB MPPI_HLS_LIB MPPI_COMMON_LIB)
   if(NOT ${v})
     message(FATAL_ERROR "${v} is not set (this project is configured by tests/CMakeLists.txt)")
   endif()
@@ -29,17 +29,20 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 # The parent build's libraries (their sources are not rebuilt here).
 add_library(mppi_hls STATIC IMPORTED)
 set_target_properties(mppi_hls PROPERTIES IMPORTED_LOCATION ${MPPI_HLS_LIB}
-                      INTERFACE_INCLUDE_DIRECTORIES ${MPPI_SOURCE_DIR}/hls
+                      INTERFACE_INCLUDE_DIRECTORIES ${MPPI_SOURCE_DIR}
                       INTERFACE_LINK_LIBRARIES OpenMP::OpenMP_CXX)
+add_library(mppi_common STATIC IMPORTED)
+set_target_properties(mppi_common PROPERTIES IMPORTED_LOCATION ${MPPI_COMMON_LIB}
+                      INTERFACE_INCLUDE_DIRECTORIES ${MPPI_SOURCE_DIR})
 add_library(mppi_rtl_gen STATIC IMPORTED)
 set_target_properties(mppi_rtl_gen PROPERTIES IMPORTED_LOCATION ${MPPI_RTL_GEN_LIB}
-                      INTERFACE_INCLUDE_DIRECTORIES ${MPPI_SOURCE_DIR}/rtl_gen
-                      INTERFACE_LINK_LIBRARIES mppi_hls)
+                      INTERFACE_INCLUDE_DIRECTORIES ${MPPI_SOURCE_DIR}
+                      INTERFACE_LINK_LIBRARIES "mppi_hls;mppi_common")
 
 add_executable(test_rtl_datapaths ${MPPI_SOURCE_DIR}/tests/test_rtl_datapaths.cpp)
 # -Wall -Wextra for our code only: the Verilated code is not ours to keep clean.
 set_source_files_properties(${MPPI_SOURCE_DIR}/tests/test_rtl_datapaths.cpp PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra")
-target_include_directories(test_rtl_datapaths PRIVATE ${MPPI_SOURCE_DIR}/tests ${MPPI_DATAPATHS_DIR} ${MPPI_DATAPATHS_DIR_3NS})
+target_include_directories(test_rtl_datapaths PRIVATE ${MPPI_SOURCE_DIR} ${MPPI_DATAPATHS_DIR} ${MPPI_DATAPATHS_DIR_3NS})
 target_link_libraries(test_rtl_datapaths PRIVATE mppi_rtl_gen GTest::gtest GTest::gtest_main)
 # Every module at 5 ns (V<module>) and at 3 ns (V<module>_3ns).
 foreach(m noise rollout weight seed)

@@ -1,0 +1,10 @@
+# mutation/: fault injection for the regression (mutation.hpp): mutants of a generated design
+# directory, for ci/mutation.sh and `mppi mutate`. Reads generated Verilog only.
+add_library(mppi_mutation STATIC
+  mutation.cpp
+  mutation_text.cpp
+  mutation_datapath.cpp
+  mutation_top.cpp
+)
+target_include_directories(mppi_mutation PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mppi_mutation PUBLIC mppi_common)

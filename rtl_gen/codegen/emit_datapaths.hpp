@@ -1,0 +1,46 @@
+// The whole flow for the kernel's datapaths: trace -> passes -> split slow multiplies -> passes
+// -> schedule -> emit, and the files mppi-rtl-gen-datapaths writes.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "hls/kernel_params.hpp"
+#include "rtl_gen/codegen/verilog_emitter.hpp"
+#include "rtl_gen/ir/ir.hpp"
+#include "rtl_gen/schedule/delay_model.hpp"
+#include "rtl_gen/schedule/schedule.hpp"
+
+namespace mppi::rtl {
+
+// noise, rollout, weight, seed (datapaths.hpp).
+const std::vector<std::string>& datapath_names();
+
+struct DatapathBuild {
+  std::string name;
+  std::size_t traced_nodes = 0;     // as traced
+  std::size_t optimised_nodes = 0;  // after the default passes
+  std::size_t split_multiplies = 0;  // multiplies too slow for the period, split into DSP tiles
+  Graph graph;                       // scheduled
+  Schedule schedule;
+};
+
+// name: one of datapath_names() or "tail" (trace_tail, emitted with the top level:
+// accelerator.hpp). std::invalid_argument for an unknown name, or (from schedule) a node slower than the period.
+DatapathBuild build_datapath(const std::string& name, const hls::KernelParams& kp, double period_ns,
+                             const DelayModel& model = {});
+
+struct EmittedDatapath {
+  DatapathBuild build;
+  EmitResult emitted;
+};
+
+// Writes <name>.v and <name><suffix>_ports.h (verilator_ports.hpp) for every datapath,
+// schedule.txt (dump_schedule of each) and schedule.json (per datapath: nodes, stages, latency,
+// register bits) into out_dir, each only if its content changed (so that dependent builds stay
+// up to date without rebuilding).
+std::vector<EmittedDatapath> emit_datapaths(const hls::KernelParams& kp, const std::filesystem::path& out_dir,
+                                            double period_ns, const std::string& model_suffix = "");
+
+}  // namespace mppi::rtl

@@ -1,0 +1,131 @@
+#include "rtl_gen/schedule/schedule.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace mppi::rtl {
+namespace {
+
+// Slack for the comparisons with the period: the delays are sums of decimals.
+constexpr double kEps = 1e-9;
+
+std::string ns(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f ns", v);
+  return buf;
+}
+
+std::string what(const Graph& g, int id) {
+  const Node& n = g.node(id);
+  return "node " + std::to_string(id) + " (" + to_string(n.op) + " " + n.fmt.str() + ", " + n.name + ")";
+}
+
+}  // namespace
+
+int read_distance(const Graph& g, int user, int operand, int latency) {
+  const Node& o = g.node(operand);
+  if (o.op == Op::kConst) return 0;
+  const Node& u = g.node(user);
+  return (u.op == Op::kOutput ? latency : u.stage) - o.stage;
+}
+
+int scheduled_latency(const Graph& g) {
+  int last = -1;
+  for (const Node& n : g.nodes()) last = std::max(last, n.stage);
+  return last + 1;
+}
+
+Schedule schedule(Graph& g, const ScheduleOptions& opt) {
+  if (!(opt.period_ns > 0.0)) throw std::invalid_argument("schedule: the clock period must be positive");
+  Schedule s;
+  s.period_ns = opt.period_ns;
+  s.finish_ns.assign(g.size(), 0.0);
+  std::vector<int> stage(g.size(), 0);
+  for (const Node& n : g.nodes()) {
+    const auto i = static_cast<std::size_t>(n.id);
+    const double d = node_delay_ns(g, n.id, opt.model);
+    if (d > opt.period_ns + kEps) {
+      throw std::invalid_argument("schedule: " + what(g, n.id) + " needs " + ns(d) + ", more than the clock period of " +
+                                  ns(opt.period_ns) + "; split it or lengthen the period");
+    }
+    int st = 0;
+    for (int o : n.operands)
+      if (g.node(o).op != Op::kConst) st = std::max(st, stage[static_cast<std::size_t>(o)]);
+    double start = 0.0;
+    for (int o : n.operands) {
+      const auto oi = static_cast<std::size_t>(o);
+      if (g.node(o).op != Op::kConst && stage[oi] == st) start = std::max(start, s.finish_ns[oi]);
+    }
+    if (start + d > opt.period_ns + kEps) {
+      ++st;
+      start = 0.0;
+    }
+    stage[i] = st;
+    s.finish_ns[i] = start + d;
+    g.set_schedule(n.id, st, d);
+  }
+  int last = 0;
+  for (const Node& n : g.nodes()) last = std::max(last, n.stage);
+  // Outputs wait in the last stage (they are wiring) and are registered there.
+  for (int id : g.outputs()) {
+    const Node& o = g.node(g.node(id).operands[0]);
+    g.set_schedule(id, last, 0.0);
+    s.finish_ns[static_cast<std::size_t>(id)] = o.stage == last ? s.finish_ns[static_cast<std::size_t>(o.id)] : 0.0;
+  }
+  s.stages = last + 1;
+  s.latency = s.stages;
+  s.valid_bits = s.latency;
+  s.register_stages.assign(g.size(), 0);
+  for (const Node& n : g.nodes())
+    for (int o : n.operands) {
+      int& len = s.register_stages[static_cast<std::size_t>(o)];
+      len = std::max(len, read_distance(g, n.id, o, s.latency));
+    }
+  for (const Node& n : g.nodes()) {
+    s.register_bits += int64_t{n.fmt.w} * s.register_stages[static_cast<std::size_t>(n.id)];
+    s.critical_ns = std::max(s.critical_ns, s.finish_ns[static_cast<std::size_t>(n.id)]);
+  }
+  return s;
+}
+
+std::vector<std::string> check_schedule(const Graph& g, double period_ns, const DelayModel& model) {
+  std::vector<std::string> bad;
+  int last = -1;
+  for (const Node& n : g.nodes()) last = std::max(last, n.stage);
+  std::vector<double> finish(g.size(), 0.0);
+  for (const Node& n : g.nodes()) {
+    const auto i = static_cast<std::size_t>(n.id);
+    if (n.stage < 0) {
+      bad.push_back(what(g, n.id) + " is not scheduled");
+      continue;
+    }
+    if (n.op == Op::kInput && n.stage != 0) bad.push_back(what(g, n.id) + " is an input at stage " + std::to_string(n.stage));
+    if (n.op == Op::kOutput && n.stage != last) {
+      bad.push_back(what(g, n.id) + " is an output at stage " + std::to_string(n.stage) + ", not the last (" +
+                    std::to_string(last) + ")");
+    }
+    const double d = node_delay_ns(g, n.id, model);
+    if (std::abs(d - n.delay_ns) > kEps) bad.push_back(what(g, n.id) + " has delay " + ns(n.delay_ns) + ", the model says " + ns(d));
+    double start = 0.0;
+    for (int o : n.operands) {
+      const Node& on = g.node(o);
+      if (on.op == Op::kConst) continue;
+      if (on.stage > n.stage) {
+        bad.push_back(what(g, n.id) + " at stage " + std::to_string(n.stage) + " uses " + what(g, o) + " from the later stage " +
+                      std::to_string(on.stage));
+      } else if (on.stage == n.stage) {
+        start = std::max(start, finish[static_cast<std::size_t>(o)]);
+      }
+    }
+    finish[i] = start + d;
+    if (finish[i] > period_ns + kEps) {
+      bad.push_back(what(g, n.id) + " at stage " + std::to_string(n.stage) + " arrives at " + ns(finish[i]) +
+                    ", beyond the clock period of " + ns(period_ns));
+    }
+  }
+  return bad;
+}
+
+}  // namespace mppi::rtl
