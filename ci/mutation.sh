@@ -130,7 +130,7 @@ module_check() {
   { echo '/* verilator lint_off UNUSED */ /* verilator lint_off WIDTH */'; cat "$out/mutants/$id/$file"; } >"$d/src/$file"
   command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
   if ! cmake -S "$root/tests/rtl_datapaths" -B "$d/build" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" \
-         -DMPPI_SOURCE_DIR="$root" -DMPPI_DATAPATHS_DIR="$d/src" -DMPPI_DATAPATHS_DIR_3NS="$dp"_3ns \
+         -DMPPI_SOURCE_DIR="$root" -DMPPI_DATAPATHS_DIR="$d/src" -DMPPI_DATAPATHS_DIR_4NS="$dp"_4ns \
          -DMPPI_RTL_GEN_LIB="$root/$build_dir/rtl_gen/libmppi_rtl_gen.a" -DMPPI_HLS_LIB="$root/$build_dir/hls/libmppi_hls.a" \
          -DMPPI_VERILATOR_OPT=-O1 >"$d/configure.log" 2>&1 ||
      ! cmake --build "$d/build" -j 2 >"$d/build.log" 2>&1; then

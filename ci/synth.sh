@@ -1,64 +1,118 @@
 #!/usr/bin/env bash
-# Hardware cost of the generated design: Yosys synth_xilinx -family xcup (UltraScale+ cells, no
-# timing) on each datapath module, then on the whole accelerator, against the ZCU102's xczu9eg
-# (274,080 LUT, 548,160 FF, 2,520 DSP48E2, 912 BRAM36). LUT counts include SRLs and LUTRAM.
-# Usage: ci/synth.sh [--lanes P] [--profile NAME]   (default P = 4, profile paper)
+# Hardware figures of the generated design from open tools:
+#   area    Yosys synth_xilinx -family xcup (UltraScale+ cells) of each datapath module and of the
+#           whole accelerator, against the ZCU102's xczu9eg (274,080 LUT, 548,160 FF,
+#           2,520 DSP48E2, 912 BRAM36); LUT counts include SRLs and LUTRAM;
+#   timing  (--timing) Yosys `sta` after synth_xilinx -family xc7 (ci/synth/sta.sh): the worst
+#           register-to-register path with the setup of its end register, its start and end
+#           registers by generated name, its logic levels, and f_max = 1 / that path. Yosys ships
+#           7-series cell delays only (+/xilinx/cells_sim.v) and `sta` knows no placement or
+#           routing: an open estimate of the logic delay, not Vivado sign-off.
+# Usage: ci/synth.sh [--lanes P] [--profile NAME] [--period NS] [--timing] [--modules LIST]
+#                    [--no-top] [--check]
+#   --modules seed,weight   only these modules (default: seed noise rollout weight tail)
+#   --no-top                skip the whole accelerator (its flattened synthesis is the slow part)
+#   --check                 exit 1 when a timed module's worst path exceeds the period
+# Tables in $OUT/synth.md (OUT default build/synth).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-LANES=4
-PROFILE=paper
+LANES=4 PROFILE=paper PERIOD=5 TIMING=0 TOP=1 CHECK=0 MODULES="seed noise rollout weight tail"
+usage() { echo "synth.sh: $1 (usage: ci/synth.sh [--lanes P] [--profile NAME] [--period NS] [--timing] [--modules LIST] [--no-top] [--check])" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
-    --lanes) LANES=$2; shift 2 ;;
-    --profile) PROFILE=$2; shift 2 ;;
-    *) echo "synth.sh: unknown option $1" >&2; exit 2 ;;
+    --lanes) [ $# -ge 2 ] || usage "--lanes needs a value"; LANES=$2; shift 2 ;;
+    --profile) [ $# -ge 2 ] || usage "--profile needs a value"; PROFILE=$2; shift 2 ;;
+    --period) [ $# -ge 2 ] || usage "--period needs a value"; PERIOD=$2; shift 2 ;;
+    --modules) [ $# -ge 2 ] || usage "--modules needs a value"; MODULES=${2//,/ }; shift 2 ;;
+    --timing) TIMING=1; shift ;;
+    --no-top) TOP=0; shift ;;
+    --check) CHECK=1; shift ;;
+    *) usage "unknown option $1" ;;
   esac
 done
-ci/setup.sh >/dev/null
-BUILD_DIR=${BUILD_DIR:-build}
-OUT=${OUT:-$BUILD_DIR/synth}
+for m in $MODULES; do
+  case "$m" in seed|noise|rollout|weight|tail) ;; *) usage "--modules: unknown module '$m' (seed, noise, rollout, weight, tail)" ;; esac
+done
+[ -n "${MPPI:-}" ] || { ci/setup.sh >/dev/null; MPPI=${BUILD_DIR:-build}/apps/mppi; }
+OUT=${OUT:-${BUILD_DIR:-build}/synth}
 mkdir -p "$OUT"
-"$BUILD_DIR/apps/mppi" rtl-gen --profile "$PROFILE" --lanes "$LANES" --out "$OUT/rtl" > "$OUT/rtl_gen.txt"
+"$MPPI" rtl-gen --profile "$PROFILE" --lanes "$LANES" --period "$PERIOD" --out "$OUT/rtl" > "$OUT/rtl_gen.txt"
+period_ps=$(awk -v p="$PERIOD" 'BEGIN { printf "%d", p * 1000 + 0.5 }')
 
 last_stat() {  # the last statistics block of a Yosys log (logs of the whole design reach ~100 MB)
   sed -n "$(grep -n 'Printing statistics' "$1" | tail -1 | cut -d: -f1),\$p" "$1"
 }
-count() {  # count CELLTYPE-regex LOG: sum of the matching cells in Yosys' final stat
+count() {  # count CELLTYPE-regex STAT: sum of the matching cells in Yosys' final stat
   awk -v re="$1" '/Number of cells/ {seen=1} seen && $1 ~ re {s += $2} END {print s+0}' "$2"
 }
-printf "| %-8s | %8s | %8s | %6s | %6s | %7s |\n" module LUT FF DSP BRAM36 seconds > "$OUT/synth.md"
-printf "|----------|----------|----------|--------|--------|---------|\n" >> "$OUT/synth.md"
-declare -A LUT FF DSP BRAM
-for m in seed noise rollout weight tail; do
+area() {  # area NAME TOP FILES...: "LUT FF DSP BRAM36 BRAM18 seconds"
+  local name=$1 top=$2; shift 2
+  local reads="" f start
+  for f in "$@"; do reads+="read_verilog -sv $f; "; done
   start=$(date +%s)
-  yosys -q -l "$OUT/$m.log" -p "read_verilog -sv $OUT/rtl/$m.v; synth_xilinx -family xcup -top $m; stat" >/dev/null
-  secs=$(( $(date +%s) - start ))
-  last_stat "$OUT/$m.log" > "$OUT/$m.stat"
-  LUT[$m]=$(count '^(LUT[1-6]|SRL16E|SRLC32E)$' "$OUT/$m.stat")  # shift registers are LUTs too
-  FF[$m]=$(count '^FD[A-Z]*$' "$OUT/$m.stat")
-  DSP[$m]=$(count '^DSP48E2$' "$OUT/$m.stat")
-  BRAM[$m]=$(count '^RAMB36E2$' "$OUT/$m.stat")
-  printf "| %-8s | %8d | %8d | %6d | %6d | %7d |\n" "$m" "${LUT[$m]}" "${FF[$m]}" "${DSP[$m]}" "${BRAM[$m]}" "$secs" >> "$OUT/synth.md"
-  echo "synth: $m done (${secs} s)" >&2
-done
-# The whole generated accelerator (mppi_accel and every module it instantiates), flattened.
-start=$(date +%s)
-yosys -q -l "$OUT/mppi_accel.log" -p "read_verilog -sv $(ls "$OUT"/rtl/*.v | tr '\n' ' '); synth_xilinx -family xcup -flatten -top mppi_accel; stat" >/dev/null
-secs=$(( $(date +%s) - start ))
-last_stat "$OUT/mppi_accel.log" > "$OUT/mppi_accel.stat"
-lut=$(count '^(LUT[1-6]|SRL16E|SRLC32E|RAM[0-9]+[A-Z0-9]*)$' "$OUT/mppi_accel.stat")
-ff=$(count '^FD[A-Z]*$' "$OUT/mppi_accel.stat")
-dsp=$(count '^DSP48E2$' "$OUT/mppi_accel.stat")
-bram=$(count '^RAMB36E2$' "$OUT/mppi_accel.stat")
-bram18=$(count '^RAMB18E2$' "$OUT/mppi_accel.stat")
+  (ulimit -v "${MEMLIMIT_KB:-16000000}"; yosys -q -l "$OUT/$name.log" -p "$reads synth_xilinx -family xcup -flatten -top $top; stat" >/dev/null) ||
+    { echo "synth.sh: $name: synthesis failed (see $OUT/$name.log)" >&2; exit 1; }
+  last_stat "$OUT/$name.log" > "$OUT/$name.stat"
+  echo "$(count '^(LUT[1-6]|SRL16E|SRLC32E|RAM[0-9]+[A-Z0-9]*)$' "$OUT/$name.stat") $(count '^FD[A-Z]*$' "$OUT/$name.stat")" \
+       "$(count '^DSP48E2$' "$OUT/$name.stat") $(count '^RAMB36E2$' "$OUT/$name.stat") $(count '^RAMB18E2$' "$OUT/$name.stat")" \
+       "$(( $(date +%s) - start ))"
+}
+timing() {  # timing NAME TOP FILES...: the row of ci/synth/sta.sh (tab-separated)
+  local name=$1; shift
+  WRAP=$([ "$name" = mppi_accel ] && echo 0 || echo 1) PERIOD_PS=$period_ps ci/synth/sta.sh "$OUT/sta_$name" "$@" >&2
+  cat "$OUT/sta_$name/row.tsv"
+}
+row() {  # row NAME AREA... [TIMING...]: one table line
+  local name=$1 lut=$2 ff=$3 dsp=$4 b36=$5 b18=$6 secs=$7
+  if [ "$TIMING" = 1 ]; then
+    IFS=$'\t' read -r _ ps start end luts muxf carry dsps tsecs <<< "$8"
+    awk -v n="$name" -v l="$lut" -v f="$ff" -v d="$dsp" -v b="$b36" -v h="$b18" -v ps="$ps" -v s="$start" -v e="$end" \
+        -v lv="$luts LUT + $muxf MUXF + $carry CARRY4 + $dsps DSP" -v sec="$(( secs + tsecs ))" 'BEGIN {
+      printf "| %-10s | %7d | %7d | %4d | %3d+%-3d | %6.3f | %6.1f | %-34s | %s -> %s |\n", n, l, f, d, b, h, ps / 1000, 1e6 / ps, lv, s, e }'
+  else
+    printf "| %-10s | %7d | %7d | %4d | %3d+%-3d | %5d |\n" "$name" "$lut" "$ff" "$dsp" "$b36" "$b18" "$secs"
+  fi
+}
+header() {
+  if [ "$TIMING" = 1 ]; then
+    echo "| module     |     LUT |      FF |  DSP | BRAM36+18 | path ns | f_max MHz | worst path: cells | start -> end register |"
+    echo "|------------|---------|---------|------|-----------|---------|-----------|-------------------|-----------------------|"
+  else
+    echo "| module     |     LUT |      FF |  DSP | BRAM36+18 | seconds |"
+    echo "|------------|---------|---------|------|-----------|---------|"
+  fi
+}
+
 {
+  echo "Profile $PROFILE, P = $LANES, scheduled for $PERIOD ns (area: Yosys synth_xilinx xcup;" \
+       "timing: Yosys sta on xc7 cell delays, no routing, an estimate)"
   echo
-  echo "Whole accelerator mppi_accel, profile $PROFILE, P = $LANES (synthesis ${secs} s):"
-  printf "| %-8s | %8s | %8s | %6s | %13s |\n" "" LUT FF DSP "BRAM36 (+18)"
-  printf "|----------|----------|----------|--------|---------------|\n"
-  printf "| %-8s | %8d | %8d | %6d | %6d (+%d) |\n" "used" "$lut" "$ff" "$dsp" "$bram" "$bram18"
-  printf "| %-8s | %8d | %8d | %6d | %13d |\n" "xczu9eg" 274080 548160 2520 912
-  awk -v l="$lut" -v f="$ff" -v d="$dsp" -v b="$bram" -v h="$bram18" \
-    'BEGIN { printf "| %-8s | %7.1f%% | %7.1f%% | %5.1f%% | %12.1f%% |\n", "share", 100 * l / 274080, 100 * f / 548160, 100 * d / 2520, 100 * (b + h / 2) / 912 }'
-} >> "$OUT/synth.md"
+  header
+} > "$OUT/synth.md"
+over=""
+for m in $MODULES; do
+  a=$(area "$m" "$m" "$OUT/rtl/$m.v")
+  t=""; [ "$TIMING" = 1 ] && t=$(timing "$m" "$m" "$OUT/rtl/$m.v")
+  row "$m" $a "$t" >> "$OUT/synth.md"
+  if [ -n "$t" ] && [ "$(cut -f2 <<< "$t")" -gt "$period_ps" ]; then over+=" $m"; fi
+  echo "synth: $m done" >&2
+done
+if [ "$TOP" = 1 ]; then
+  files=$(ls "$OUT"/rtl/*.v | tr '\n' ' ')
+  a=$(area mppi_accel mppi_accel $files)
+  t=""; [ "$TIMING" = 1 ] && t=$(timing mppi_accel mppi_accel $files)
+  row mppi_accel $a "$t" >> "$OUT/synth.md"
+  if [ -n "$t" ] && [ "$(cut -f2 <<< "$t")" -gt "$period_ps" ]; then over+=" mppi_accel"; fi
+  read -r lut ff dsp b36 b18 _ <<< "$a"
+  {
+    echo
+    awk -v l="$lut" -v f="$ff" -v d="$dsp" -v b="$b36" -v h="$b18" 'BEGIN {
+      printf "mppi_accel on the xczu9eg: LUT %.1f%%, FF %.1f%%, DSP %.1f%%, BRAM %.1f%% (BRAM36 + BRAM18 / 2 of 912)\n",
+             100 * l / 274080, 100 * f / 548160, 100 * d / 2520, 100 * (b + h / 2) / 912 }'
+  } >> "$OUT/synth.md"
+fi
 cat "$OUT/synth.md"
+if [ "$CHECK" = 1 ] && [ -n "$over" ]; then
+  echo "synth.sh: worst path over the ${PERIOD} ns period in:$over" >&2
+  exit 1
+fi

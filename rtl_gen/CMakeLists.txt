@@ -19,11 +19,13 @@ add_library(mppi_rtl_gen
   passes/pass_strength.cpp
   passes/passes.cpp
   passes/split_multiplies.cpp
+  passes/split_resizes.cpp
+  passes/compare_by_difference.cpp
   schedule/delay_model.cpp
   schedule/schedule.cpp
   schedule/schedule_dump.cpp
   schedule/latency_model.cpp
-  codegen/bit_demand.cpp
+  ir/bit_demand.cpp
   codegen/verilog_text.cpp
   codegen/verilog_emitter.cpp
   codegen/verilator_ports.cpp
@@ -37,11 +39,11 @@ add_executable(mppi-rtl-gen-datapaths rtl_gen_main.cpp)
 target_link_libraries(mppi-rtl-gen-datapaths PRIVATE mppi_rtl_gen CLI11::CLI11)
 
 # The generated modules live in the build tree only: the design at 5 ns in rtl/datapaths, and
-# for the tests the same at 3 ns (multiplies split, deeper pipelines) in rtl/datapaths_3ns. The
+# for the tests the same at 4 ns (deeper pipelines) in rtl/datapaths_4ns. The
 # tool rewrites a file only when its content changes, so a stamp tells make that the step ran.
 set(MPPI_RTL_DATAPATHS noise rollout weight seed)
 set(MPPI_DATAPATHS_DIR ${CMAKE_BINARY_DIR}/rtl/datapaths)
-set(MPPI_DATAPATHS_DIR_3NS ${CMAKE_BINARY_DIR}/rtl/datapaths_3ns)
+set(MPPI_DATAPATHS_DIR_4NS ${CMAKE_BINARY_DIR}/rtl/datapaths_4ns)
 # mppi_rtl_datapaths(DIR PERIOD SUFFIX): the generator's files at one clock period, SUFFIX naming
 # the port headers' model classes (--model-suffix); the stamp goes to _rtl_stamps.
 function(mppi_rtl_datapaths dir period suffix)
@@ -65,7 +67,7 @@ function(mppi_rtl_datapaths dir period suffix)
 endfunction()
 set(_rtl_stamps "")
 mppi_rtl_datapaths(${MPPI_DATAPATHS_DIR} 5.0 "")
-mppi_rtl_datapaths(${MPPI_DATAPATHS_DIR_3NS} 3.0 _3ns)
+mppi_rtl_datapaths(${MPPI_DATAPATHS_DIR_4NS} 4.0 _4ns)
 add_custom_target(rtl_datapaths ALL DEPENDS ${_rtl_stamps})
 
 # The top level mppi_accel (accelerator.hpp) with its modules, at 5 ns: rtl/accel_ci (K = 64,
@@ -93,4 +95,4 @@ add_custom_target(rtl_accel ALL DEPENDS ${_accel_stamps})
 set(MPPI_RTL_ACCEL_DIR ${MPPI_RTL_ACCEL_DIR} PARENT_SCOPE)
 set(MPPI_RTL_DATAPATHS ${MPPI_RTL_DATAPATHS} PARENT_SCOPE)
 set(MPPI_DATAPATHS_DIR ${MPPI_DATAPATHS_DIR} PARENT_SCOPE)
-set(MPPI_DATAPATHS_DIR_3NS ${MPPI_DATAPATHS_DIR_3NS} PARENT_SCOPE)
+set(MPPI_DATAPATHS_DIR_4NS ${MPPI_DATAPATHS_DIR_4NS} PARENT_SCOPE)

@@ -75,8 +75,25 @@ function(mppi_rtl_lint name top)
 endfunction()
 foreach(m IN LISTS MPPI_RTL_DATAPATHS)
   mppi_rtl_lint(${m} ${m} ${MPPI_DATAPATHS_DIR}/${m}.v)
-  mppi_rtl_lint(${m}_3ns ${m} ${MPPI_DATAPATHS_DIR_3NS}/${m}.v)
+  mppi_rtl_lint(${m}_4ns ${m} ${MPPI_DATAPATHS_DIR_4NS}/${m}.v)
 endforeach()
+
+# Open static timing (ci/synth/sta.sh: Yosys synth_xilinx xc7 + sta): each module as generated
+# for the 5 ns design meets 5 ns. Slow (a minute to a few per module): label timing.
+find_program(MPPI_YOSYS_EXE yosys)
+if(MPPI_YOSYS_EXE)
+  foreach(m IN LISTS MPPI_RTL_DATAPATHS)
+    add_test(NAME Timing.${m}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/timing/meets_period.sh ${PROJECT_SOURCE_DIR}
+                     ${MPPI_DATAPATHS_DIR}/${m}.v 5 ${CMAKE_CURRENT_BINARY_DIR}/timing/${m})
+    set_tests_properties(Timing.${m} PROPERTIES LABELS timing TIMEOUT 1200)
+  endforeach()
+  # The tail (stage 4) is generated with the accelerator: the paper design's.
+  add_test(NAME Timing.tail
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/timing/meets_period.sh ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_BINARY_DIR}/rtl/accel_paper/tail.v 5 ${CMAKE_CURRENT_BINARY_DIR}/timing/tail)
+  set_tests_properties(Timing.tail PROPERTIES LABELS timing TIMEOUT 1200)
+endif()
 
 # verilate() runs Verilator at configure time, so the Verilated test is a project of its own
 # (rtl_datapaths/), configured and built after the generator has written the modules.
@@ -87,14 +104,14 @@ if(MPPI_VERILATOR_EXE)
     BINARY_DIR ${CMAKE_CURRENT_BINARY_DIR}/rtl_datapaths
     CMAKE_ARGS -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
                -DMPPI_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DMPPI_DATAPATHS_DIR=${MPPI_DATAPATHS_DIR}
-               -DMPPI_DATAPATHS_DIR_3NS=${MPPI_DATAPATHS_DIR_3NS}
+               -DMPPI_DATAPATHS_DIR_4NS=${MPPI_DATAPATHS_DIR_4NS}
                -DMPPI_RTL_GEN_LIB=$<TARGET_FILE:mppi_rtl_gen> -DMPPI_HLS_LIB=$<TARGET_FILE:mppi_hls>
                -DMPPI_COMMON_LIB=$<TARGET_FILE:mppi_common>
                -DMPPI_SANITIZE=${MPPI_SANITIZE}
     BUILD_ALWAYS ON
     INSTALL_COMMAND ""
     DEPENDS rtl_datapaths mppi_rtl_gen mppi_hls mppi_common)
-  foreach(suite IN ITEMS RtlDatapaths RtlDatapaths3ns)
+  foreach(suite IN ITEMS RtlDatapaths RtlDatapaths4ns)
     foreach(m IN ITEMS Noise Rollout Weight Seed)
       add_test(NAME ${suite}.${m}
                COMMAND ${CMAKE_CURRENT_BINARY_DIR}/rtl_datapaths/test_rtl_datapaths --gtest_filter=${suite}.${m})

@@ -1,4 +1,4 @@
-// The generated datapath modules (rtl_gen, in the build tree; at 5 ns and at 3 ns), Verilated,
+// The generated datapath modules (rtl_gen, in the build tree; at 5 ns and at 4 ns), Verilated,
 // against the C simulation (hls, T = Fixed) and the IR interpreter, bit for bit: every edge-case and random
 // vector of datapath_inputs.hpp, one per cycle (II = 1). out_valid must rise exactly `latency`
 // cycles after in_valid (the schedule's), also with bubbles in the input stream and a reset
@@ -11,18 +11,18 @@
 #include <string>
 #include <vector>
 
-#include "noise_3ns_ports.h"
+#include "noise_4ns_ports.h"
 #include "noise_ports.h"
-#include "rollout_3ns_ports.h"
+#include "rollout_4ns_ports.h"
 #include "rollout_ports.h"
 #include "rtl_gen/codegen/emit_datapaths.hpp"
 #include "rtl_gen/codegen/verilog_emitter.hpp"
 #include "rtl_gen/ir/interpreter.hpp"
-#include "seed_3ns_ports.h"
+#include "seed_4ns_ports.h"
 #include "seed_ports.h"
 #include "tests/datapath_inputs.hpp"
 #include "verilated.h"
-#include "weight_3ns_ports.h"
+#include "weight_4ns_ports.h"
 #include "weight_ports.h"
 
 using namespace mppi;
@@ -206,9 +206,8 @@ TEST(RtlDatapaths, Rollout) { check_module<rollout_ports>(test_inputs::rollout_c
 TEST(RtlDatapaths, Weight) { check_module<weight_ports>(test_inputs::weight_case("default", paper())); }
 TEST(RtlDatapaths, Seed) { check_module<seed_ports>(test_inputs::seed_case("default", paper())); }
 
-// The same modules generated for 3 ns: their wide multiplies split into DSP tiles, bits of the
-// exact tile sums that no output needs not emitted.
-TEST(RtlDatapaths3ns, Noise) { check_module<noise_3ns_ports>(test_inputs::noise_case("default", paper())); }
-TEST(RtlDatapaths3ns, Rollout) { check_module<rollout_3ns_ports>(test_inputs::rollout_case("default", paper())); }
-TEST(RtlDatapaths3ns, Weight) { check_module<weight_3ns_ports>(test_inputs::weight_case("default", paper())); }
-TEST(RtlDatapaths3ns, Seed) { check_module<seed_3ns_ports>(test_inputs::seed_case("default", paper())); }
+// The same modules generated for 4 ns: deeper pipelines (and a rounding resize split in two).
+TEST(RtlDatapaths4ns, Noise) { check_module<noise_4ns_ports>(test_inputs::noise_case("default", paper())); }
+TEST(RtlDatapaths4ns, Rollout) { check_module<rollout_4ns_ports>(test_inputs::rollout_case("default", paper())); }
+TEST(RtlDatapaths4ns, Weight) { check_module<weight_4ns_ports>(test_inputs::weight_case("default", paper())); }
+TEST(RtlDatapaths4ns, Seed) { check_module<seed_4ns_ports>(test_inputs::seed_case("default", paper())); }

@@ -1,5 +1,6 @@
 #include "rtl_gen/codegen/emit_datapaths.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -8,8 +9,10 @@
 
 #include "common/atomic_file.hpp"
 #include "rtl_gen/codegen/verilator_ports.hpp"
+#include "rtl_gen/passes/compare_by_difference.hpp"
 #include "rtl_gen/passes/passes.hpp"
 #include "rtl_gen/passes/split_multiplies.hpp"
+#include "rtl_gen/passes/split_resizes.hpp"
 #include "rtl_gen/trace/datapaths.hpp"
 
 namespace mppi::rtl {
@@ -45,9 +48,15 @@ DatapathBuild build_datapath(const std::string& name, const hls::KernelParams& k
   b.traced_nodes = b.graph.size();
   run_default_pipeline(b.graph);
   b.optimised_nodes = b.graph.size();
-  const PassStats split = split_slow_multiplies(b.graph, {period_ns, model});
+  const PassStats split = split_wide_multiplies(b.graph, {model});
   b.split_multiplies = split.rewrites;
   if (split.rewrites > 0) run_default_pipeline(b.graph);  // fold the constants' pieces, merge shared ones
+  b.compares_by_difference = compare_by_difference(b.graph).rewrites;
+  if (b.compares_by_difference > 0) run_default_pipeline(b.graph);  // one zero constant per format
+  // Every node must fit a stage even when its operand comes out of a slow register (a DSP's or a
+  // shift register's): resizes slower than that are split.
+  b.split_resizes =
+      split_slow_resizes(b.graph, stage_budget_ns(period_ns, model) - slowest_register_ns(model), model).rewrites;
   b.schedule = schedule(b.graph, {period_ns, model});
   return b;
 }
@@ -59,7 +68,7 @@ std::vector<EmittedDatapath> emit_datapaths(const hls::KernelParams& kp, const s
   std::string text;
   nlohmann::json js;
   js["clock_period_ns"] = period_ns;
-  js["delay_model"] = "rtl_gen/delay_model.hpp: UltraScale+ (xczu9eg, -2) estimates, not calibrated";
+  js["delay_model"] = "rtl_gen/schedule/delay_model.hpp: calibrated to Yosys sta of 7-series cells (no routing): an open estimate";
   for (const std::string& name : datapath_names()) {
     EmittedDatapath e{build_datapath(name, kp, period_ns), {}};
     const Graph& g = e.build.graph;
@@ -72,14 +81,17 @@ std::vector<EmittedDatapath> emit_datapaths(const hls::KernelParams& kp, const s
     d["traced_nodes"] = e.build.traced_nodes;
     d["optimised_nodes"] = e.build.optimised_nodes;
     d["split_multiplies"] = e.build.split_multiplies;
+    d["split_resizes"] = e.build.split_resizes;
+    d["compares_by_difference"] = e.build.compares_by_difference;
     d["nodes"] = g.size();
     d["stages"] = s.stages;
     d["latency_cycles"] = s.latency;
     d["critical_path_ns"] = std::round(s.critical_ns * 1000.0) / 1000.0;
+    d["predicted_arrival_ns"] = std::round(s.arrival_ns * 1000.0) / 1000.0;
     d["register_bits"] = s.register_bits;
     d["register_bits_emitted"] = e.emitted.register_bits;
     d["valid_bits"] = s.valid_bits;
-    int dsp = 0;  // DSP48E2 tiles by the delay model's tiling rule (full products: an upper bound)
+    int dsp = 0;  // DSP tiles by the delay model's tiling rule (full products: an upper bound)
     for (const Node& n : g.nodes())
       if (n.op == Op::kMul) dsp += mul_tiling(g, n.id).tiles();
     d["dsp_tiles"] = dsp;

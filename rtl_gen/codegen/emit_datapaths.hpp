@@ -21,7 +21,9 @@ struct DatapathBuild {
   std::string name;
   std::size_t traced_nodes = 0;     // as traced
   std::size_t optimised_nodes = 0;  // after the default passes
-  std::size_t split_multiplies = 0;  // multiplies too slow for the period, split into DSP tiles
+  std::size_t split_multiplies = 0;  // multiplies wider than one DSP, split into tiles
+  std::size_t split_resizes = 0;     // rounding + saturating resizes too slow for one stage
+  std::size_t compares_by_difference = 0;  // comparisons that became sign tests of a difference
   Graph graph;                       // scheduled
   Schedule schedule;
 };

@@ -6,7 +6,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "rtl_gen/codegen/bit_demand.hpp"
+#include "rtl_gen/ir/bit_demand.hpp"
 #include "rtl_gen/ir/node_plan.hpp"
 
 namespace mppi::rtl::verilog {
@@ -104,6 +104,19 @@ NodeCode resize(const Graph& g, const Node& n, int k, const std::vector<Ref>& op
   return {"wire " + range(v.width, v.is_signed) + v.name + " = " + rounded(v.width) + ";", saturated(v, cast(v, k))};
 }
 
+// A product's low k bits. Signed when the product is (either operand can be negative), with an
+// unsigned operand given a zero sign bit first: then every operand's extension to k bits is a
+// sign extension, which Yosys' wreduce takes off again, so the multiplier sees the operands'
+// own widths and a one-tile product maps to one DSP (mixing an unsigned operand into a signed
+// product would make the extension opaque and the DSP count double).
+std::string product(const Node& n, int k, const std::vector<Ref>& ops) {
+  const auto side = [&](const Ref& r) {
+    if (!n.fmt.is_signed || r.is_signed || r.width >= k) return cast(r, k);
+    return std::to_string(k) + "'($signed({1'b0, " + r.name + "}))";
+  };
+  return side(ops[0]) + " * " + side(ops[1]);
+}
+
 }  // namespace
 
 std::string literal(i128 raw, int width, bool is_signed) {
@@ -133,7 +146,7 @@ NodeCode node_code(const Graph& g, int id, int k, const std::vector<Ref>& ops, c
     case Op::kConst: return {"", literal(n.value, k, n.fmt.is_signed && whole)};
     case Op::kAdd:
     case Op::kSub: return {"", add_sub(g, n, k, ops)};
-    case Op::kMul: return {"", cast(ops[0], k) + " * " + cast(ops[1], k)};
+    case Op::kMul: return {"", product(n, k, ops)};
     // Parenthesised: Yosys 0.23 reads "-24'(x)" as a cast of size -24.
     case Op::kNeg: return {"", "-(" + cast(ops[0], k) + ")"};
     case Op::kScalePow2:
@@ -152,7 +165,13 @@ NodeCode node_code(const Graph& g, int id, int k, const std::vector<Ref>& ops, c
     case Op::kLt:
     case Op::kLe: {
       const std::optional<bool> known = known_compare(g, id);
-      return {"", known ? literal(*known ? 1 : 0, 1, false) : compare(g, n, ops)};
+      if (known) return {"", literal(*known ? 1 : 0, 1, false)};
+      if (is_sign_test(g, id)) {  // the sign bit of the one signed operand
+        const Ref& x = ops[n.op == Op::kLt ? 0 : 1];
+        const std::string sign = x.name + "[" + std::to_string(x.width - 1) + "]";
+        return {"", n.op == Op::kLt ? sign : "!" + sign};
+      }
+      return {"", compare(g, n, ops)};
     }
     case Op::kResize: return resize(g, n, k, ops, wire);
   }

@@ -75,4 +75,12 @@ std::optional<bool> known_compare(const Graph& g, int id) {
   return std::nullopt;
 }
 
+bool is_sign_test(const Graph& g, int id) {
+  const Node& n = g.node(id);
+  const auto zero = [&](int o) { return g.node(o).op == Op::kConst && g.node(o).value == 0; };
+  if (n.op == Op::kLt) return g.node(n.operands[0]).fmt.is_signed && zero(n.operands[1]);
+  if (n.op == Op::kLe) return zero(n.operands[0]) && g.node(n.operands[1]).fmt.is_signed;
+  return false;
+}
+
 }  // namespace mppi::rtl

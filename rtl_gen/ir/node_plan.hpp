@@ -30,4 +30,7 @@ ResizePlan plan_resize(const Graph& g, int id);
 // result; otherwise nothing. Such a comparison is a constant in hardware.
 std::optional<bool> known_compare(const Graph& g, int id);
 
+// lt(x, 0) or le(0, x) of a signed x: its sign bit (inverted for le), no comparator.
+bool is_sign_test(const Graph& g, int id);
+
 }  // namespace mppi::rtl

@@ -86,12 +86,12 @@ int emit_node(Graph& to, Op op, std::vector<int> ops, const std::string& name, F
 
 }  // namespace
 
-PassStats split_slow_multiplies(Graph& g, const SplitOptions& opt) {
+PassStats split_wide_multiplies(Graph& g, const SplitOptions& opt) {
   PassStats st{"split_multiplies", g.size(), 0, 0};
   const auto users = user_lists(g);
   Rewriter rw(g);
   for (const Node& n : g.nodes()) {
-    if (n.op != Op::kMul || node_delay_ns(g, n.id, opt.model) <= opt.max_delay_ns ||
+    if (n.op != Op::kMul || mul_tiling(g, n.id, opt.model).tiles() == 1 ||
         !value_only_users(g, users[static_cast<std::size_t>(n.id)])) {
       rw.copy(n);
       continue;

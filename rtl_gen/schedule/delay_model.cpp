@@ -30,21 +30,25 @@ int compare_width(const Graph& g, int a, int b) {
   return std::max(wa, wb);
 }
 
+// A comparison of a and b: against a constant (only the other side varies) or of two signals.
+double compare_ns(const Graph& g, int a, int b, const DelayModel& m) {
+  const int w = compare_width(g, a, b);
+  if ((g.node(a).op == Op::kConst) != (g.node(b).op == Op::kConst))
+    return m.compare_const_base_ns + m.compare_const_per_bit_ns * w;
+  return comparator_ns(w, m);
+}
+
 }  // namespace
 
+double stage_budget_ns(double period_ns, const DelayModel& m) { return period_ns - m.clock_to_q_ns - m.setup_ns; }
+
 double adder_ns(int width, const DelayModel& m) { return m.carry_base_ns + m.carry_per_bit_ns * width; }
-double comparator_ns(int width, const DelayModel& m) { return adder_ns(width, m); }
+double comparator_ns(int width, const DelayModel& m) { return m.compare_base_ns + m.compare_per_bit_ns * width; }
 
 int magnitude_bits(const Graph& g, int id) {
   const Node& n = g.node(id);
   if (n.op == Op::kConst) return std::max(1, bits_of(n.value));
   return std::max(1, n.fmt.w - (n.fmt.is_signed ? 1 : 0));
-}
-
-int MulTiling::levels() const {
-  int l = 0;
-  while ((1 << l) < tiles()) ++l;
-  return l;
 }
 
 MulTiling mul_tiling(const Graph& g, int mul_id, const DelayModel& m) {
@@ -55,8 +59,42 @@ MulTiling mul_tiling(const Graph& g, int mul_id, const DelayModel& m) {
   return t1.tiles() < t0.tiles() ? t1 : t0;
 }
 
-double node_delay_ns(const Graph& g, int id, const DelayModel& m) {
+bool registered_multiply(const Graph& g, int id, const DelayModel& m) {
+  return g.node(id).op == Op::kMul && mul_tiling(g, id, m).tiles() == 1;
+}
+
+double register_ready_ns(const Graph& g, int operand, int distance, const DelayModel& m) {
+  if (distance >= m.srl_min_distance) return m.srl_out_ns * m.chaining.register_out;
+  return distance == 1 && registered_multiply(g, operand, m) ? m.dsp_out_ns * m.chaining.register_out : 0.0;
+}
+
+double slowest_register_ns(const DelayModel& m) { return std::max(m.dsp_out_ns, m.srl_out_ns) * m.chaining.register_out; }
+
+double chaining_factor(Op op, const DelayModel::Chaining& c) {
+  switch (op) {
+    case Op::kAdd:
+    case Op::kSub:
+    case Op::kNeg: return c.adder;
+    case Op::kLt:
+    case Op::kLe:
+    case Op::kMin:
+    case Op::kMax: return c.compare;
+    case Op::kSelect:
+    case Op::kXor: return c.lut;
+    case Op::kMul: return c.dsp;
+    case Op::kResize: return c.resize;
+    default: return 1.0;  // wiring
+  }
+}
+
+double node_delay_ns(const Graph& g, int id, const DelayModel& m, const std::vector<int>* demand) {
+  return chaining_factor(g.node(id).op, m.chaining) * own_delay_ns(g, id, m, demand);
+}
+
+double own_delay_ns(const Graph& g, int id, const DelayModel& m, const std::vector<int>* demand) {
   const Node& n = g.node(id);
+  const int demanded = demand ? (*demand)[static_cast<std::size_t>(id)] : 0;
+  const int built_width = demanded > 0 ? std::min(n.fmt.w, demanded) : n.fmt.w;
   switch (n.op) {
     case Op::kInput:
     case Op::kConst:
@@ -64,22 +102,26 @@ double node_delay_ns(const Graph& g, int id, const DelayModel& m) {
     case Op::kShl:
     case Op::kShr:
     case Op::kOutput: return 0.0;
-    case Op::kSelect:
-    case Op::kXor: return m.lut_ns;
+    case Op::kSelect: return m.select_ns;
+    case Op::kXor: return m.xor_ns;
     case Op::kAdd:
     case Op::kSub:
-    case Op::kNeg: return adder_ns(n.fmt.w, m);
+    case Op::kNeg: return adder_ns(built_width, m);
     case Op::kLt:
     case Op::kLe:
       if (known_compare(g, id)) return 0.0;  // a constant
-      return comparator_ns(compare_width(g, n.operands[0], n.operands[1]), m);
+      if (is_sign_test(g, id)) return 0.0;   // a sign bit (compare_by_difference.hpp)
+      return compare_ns(g, n.operands[0], n.operands[1], m);
     case Op::kMin:
-    case Op::kMax: return comparator_ns(n.fmt.w, m) + m.lut_ns;
-    case Op::kMul: return m.dsp_ns + m.dsp_level_ns * mul_tiling(g, id, m).levels();
+    case Op::kMax: return compare_ns(g, n.operands[0], n.operands[1], m) + m.minmax_mux_ns;
+    case Op::kMul: {
+      const int tiles = mul_tiling(g, id, m).tiles();
+      return tiles == 1 ? m.dsp_setup_ns : m.dsp_comb_ns + m.dsp_cascade_ns * (tiles - 1);
+    }
     case Op::kResize: {
       const ResizePlan p = plan_resize(g, id);
       double d = p.round_bit ? adder_ns(p.compared.w, m) : 0.0;
-      if (p.saturates()) d += comparator_ns(p.compared.w, m) + m.lut_ns;
+      if (p.saturates()) d += comparator_ns(p.compared.w, m) + m.saturate_mux_ns;
       return d;
     }
   }

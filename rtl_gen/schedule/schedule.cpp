@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "rtl_gen/ir/bit_demand.hpp"
+
 namespace mppi::rtl {
 namespace {
 
@@ -37,30 +39,59 @@ int scheduled_latency(const Graph& g) {
   return last + 1;
 }
 
+namespace {
+
+constexpr double kNever = 1e30;  // a start that fits no stage
+
+// When node n, placed in stage st, can start: the latest of its operands' ready times. An
+// operand of the same stage is ready at its finish, except a registered multiply, whose value
+// exists only in the next stage (kNever); one from an earlier stage comes out of a register
+// (register_ready_ns: at once, or dsp_out after a DSP's multiplier register).
+double start_time(const Graph& g, const Node& n, int st, const std::vector<int>& stage, const std::vector<double>& finish,
+                  const DelayModel& m) {
+  double start = 0.0;
+  for (int o : n.operands) {
+    const auto oi = static_cast<std::size_t>(o);
+    if (g.node(o).op == Op::kConst) continue;
+    if (stage[oi] == st)
+      start = std::max(start, registered_multiply(g, o, m) ? kNever : finish[oi]);
+    else
+      start = std::max(start, register_ready_ns(g, o, st - stage[oi], m));
+  }
+  return start;
+}
+
+}  // namespace
+
 Schedule schedule(Graph& g, const ScheduleOptions& opt) {
   if (!(opt.period_ns > 0.0)) throw std::invalid_argument("schedule: the clock period must be positive");
+  const double budget = stage_budget_ns(opt.period_ns, opt.model);
   Schedule s;
   s.period_ns = opt.period_ns;
   s.finish_ns.assign(g.size(), 0.0);
   std::vector<int> stage(g.size(), 0);
+  const std::vector<int> demand = demanded_bits(g);
   for (const Node& n : g.nodes()) {
     const auto i = static_cast<std::size_t>(n.id);
-    const double d = node_delay_ns(g, n.id, opt.model);
-    if (d > opt.period_ns + kEps) {
-      throw std::invalid_argument("schedule: " + what(g, n.id) + " needs " + ns(d) + ", more than the clock period of " +
-                                  ns(opt.period_ns) + "; split it or lengthen the period");
+    const double d = node_delay_ns(g, n.id, opt.model, &demand);
+    if (d > budget + kEps) {
+      throw std::invalid_argument("schedule: " + what(g, n.id) + " needs " + ns(d) + ", more than the " + ns(budget) +
+                                  " of logic a stage holds at a clock period of " + ns(opt.period_ns) +
+                                  "; split it or lengthen the period");
     }
     int st = 0;
     for (int o : n.operands)
       if (g.node(o).op != Op::kConst) st = std::max(st, stage[static_cast<std::size_t>(o)]);
-    double start = 0.0;
-    for (int o : n.operands) {
-      const auto oi = static_cast<std::size_t>(o);
-      if (g.node(o).op != Op::kConst && stage[oi] == st) start = std::max(start, s.finish_ns[oi]);
-    }
-    if (start + d > opt.period_ns + kEps) {
-      ++st;
-      start = 0.0;
+    // Later stages read the operands from registers; beyond srl_min_distance nothing changes,
+    // so a node that fits none of those stages fits none at all.
+    const int first = st;
+    double start = start_time(g, n, st, stage, s.finish_ns, opt.model);
+    while (start + d > budget + kEps) {
+      if (st - first > opt.model.srl_min_distance)
+        throw std::invalid_argument("schedule: " + what(g, n.id) + " needs " + ns(d) + " after its operands' registers (" +
+                                    ns(start) + "), more than the " + ns(budget) + " of logic a stage holds at " +
+                                    ns(opt.period_ns) + "; split it or lengthen the period");
+      start = start_time(g, n, ++st, stage, s.finish_ns, opt.model);
     }
     stage[i] = st;
     s.finish_ns[i] = start + d;
@@ -87,16 +118,21 @@ Schedule schedule(Graph& g, const ScheduleOptions& opt) {
     s.register_bits += int64_t{n.fmt.w} * s.register_stages[static_cast<std::size_t>(n.id)];
     s.critical_ns = std::max(s.critical_ns, s.finish_ns[static_cast<std::size_t>(n.id)]);
   }
+  s.arrival_ns = opt.model.clock_to_q_ns + s.critical_ns + opt.model.setup_ns;
   return s;
 }
 
 std::vector<std::string> check_schedule(const Graph& g, double period_ns, const DelayModel& model) {
   std::vector<std::string> bad;
+  const double budget = stage_budget_ns(period_ns, model);
   int last = -1;
   for (const Node& n : g.nodes()) last = std::max(last, n.stage);
   std::vector<double> finish(g.size(), 0.0);
+  std::vector<int> stage(g.size(), 0);
+  const std::vector<int> demand = demanded_bits(g);
   for (const Node& n : g.nodes()) {
     const auto i = static_cast<std::size_t>(n.id);
+    stage[i] = n.stage;
     if (n.stage < 0) {
       bad.push_back(what(g, n.id) + " is not scheduled");
       continue;
@@ -106,23 +142,28 @@ std::vector<std::string> check_schedule(const Graph& g, double period_ns, const 
       bad.push_back(what(g, n.id) + " is an output at stage " + std::to_string(n.stage) + ", not the last (" +
                     std::to_string(last) + ")");
     }
-    const double d = node_delay_ns(g, n.id, model);
+    const double d = node_delay_ns(g, n.id, model, &demand);
     if (std::abs(d - n.delay_ns) > kEps) bad.push_back(what(g, n.id) + " has delay " + ns(n.delay_ns) + ", the model says " + ns(d));
-    double start = 0.0;
+    bool ordered = true;
     for (int o : n.operands) {
       const Node& on = g.node(o);
-      if (on.op == Op::kConst) continue;
-      if (on.stage > n.stage) {
+      if (on.op != Op::kConst && on.stage > n.stage) {
         bad.push_back(what(g, n.id) + " at stage " + std::to_string(n.stage) + " uses " + what(g, o) + " from the later stage " +
                       std::to_string(on.stage));
-      } else if (on.stage == n.stage) {
-        start = std::max(start, finish[static_cast<std::size_t>(o)]);
+        ordered = false;
       }
     }
+    if (!ordered || n.op == Op::kOutput) continue;
+    const double start = start_time(g, n, n.stage, stage, finish, model);
+    if (start >= kNever) {
+      bad.push_back(what(g, n.id) + " at stage " + std::to_string(n.stage) +
+                    " is chained after a multiply of the same stage (a multiply ends its stage in the DSP's register)");
+      continue;
+    }
     finish[i] = start + d;
-    if (finish[i] > period_ns + kEps) {
+    if (finish[i] > budget + kEps) {
       bad.push_back(what(g, n.id) + " at stage " + std::to_string(n.stage) + " arrives at " + ns(finish[i]) +
-                    ", beyond the clock period of " + ns(period_ns));
+                    ", beyond the " + ns(budget) + " of logic a stage holds at a clock period of " + ns(period_ns));
     }
   }
   return bad;

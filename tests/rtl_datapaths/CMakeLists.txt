@@ -9,7 +9,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
-foreach(v MPPI_SOURCE_DIR MPPI_DATAPATHS_DIR MPPI_DATAPATHS_DIR_3NS MPPI_RTL_GEN_LIB MPPI_HLS_LIB MPPI_COMMON_LIB)
+foreach(v MPPI_SOURCE_DIR MPPI_DATAPATHS_DIR MPPI_DATAPATHS_DIR_4NS MPPI_RTL_GEN_LIB MPPI_HLS_LIB MPPI_COMMON_LIB)
   if(NOT ${v})
     message(FATAL_ERROR "${v} is not set (this project is configured by tests/CMakeLists.txt)")
   endif()
@@ -42,13 +42,13 @@ set_target_properties(mppi_rtl_gen PROPERTIES IMPORTED_LOCATION ${MPPI_RTL_GEN_L
 add_executable(test_rtl_datapaths ${MPPI_SOURCE_DIR}/tests/test_rtl_datapaths.cpp)
 # -Wall -Wextra for our code only: the Verilated code is not ours to keep clean.
 set_source_files_properties(${MPPI_SOURCE_DIR}/tests/test_rtl_datapaths.cpp PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra")
-target_include_directories(test_rtl_datapaths PRIVATE ${MPPI_SOURCE_DIR} ${MPPI_DATAPATHS_DIR} ${MPPI_DATAPATHS_DIR_3NS})
+target_include_directories(test_rtl_datapaths PRIVATE ${MPPI_SOURCE_DIR} ${MPPI_DATAPATHS_DIR} ${MPPI_DATAPATHS_DIR_4NS})
 target_link_libraries(test_rtl_datapaths PRIVATE mppi_rtl_gen GTest::gtest GTest::gtest_main)
-# Every module at 5 ns (V<module>) and at 3 ns (V<module>_3ns).
+# Every module at 5 ns (V<module>) and at 4 ns (V<module>_4ns).
 foreach(m noise rollout weight seed)
   verilate(test_rtl_datapaths SOURCES ${MPPI_DATAPATHS_DIR}/${m}.v PREFIX V${m} TOP_MODULE ${m}
            VERILATOR_ARGS -Wall OPT_FAST ${MPPI_VERILATOR_OPT} OPT_SLOW ${MPPI_VERILATOR_OPT})
-  verilate(test_rtl_datapaths SOURCES ${MPPI_DATAPATHS_DIR_3NS}/${m}.v PREFIX V${m}_3ns TOP_MODULE ${m}
+  verilate(test_rtl_datapaths SOURCES ${MPPI_DATAPATHS_DIR_4NS}/${m}.v PREFIX V${m}_4ns TOP_MODULE ${m}
            VERILATOR_ARGS -Wall OPT_FAST ${MPPI_VERILATOR_OPT} OPT_SLOW ${MPPI_VERILATOR_OPT})
 endforeach()
 # The runtime's headers as system headers, so that -Wextra on the test does not reach them.

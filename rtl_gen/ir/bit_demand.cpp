@@ -1,4 +1,4 @@
-#include "rtl_gen/codegen/bit_demand.hpp"
+#include "rtl_gen/ir/bit_demand.hpp"
 
 #include <algorithm>
 
