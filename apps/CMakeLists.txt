@@ -11,6 +11,8 @@ add_library(mppi_testbench
   testbench/mppi_coverage.cpp
   testbench/accel_environment.cpp
   testbench/regression.cpp
+  testbench/regression_pool.cpp
+  testbench/regression_report.cpp
   testbench/rtl_controller.cpp
   testbench/random_transactions.cpp
 )

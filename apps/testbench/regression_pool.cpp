@@ -1,0 +1,186 @@
+// The worker pool of the regression: each test through its own fresh model (a uvm::Test), the
+// tests spread over o.jobs threads, one progress line per finished test, and the rerun of a
+// failing test with a trace window around its first failing transaction.
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+#include <ostream>
+#include <thread>
+
+#include "apps/csim/csim_controller.hpp"
+#include "apps/testbench/regression_parts.hpp"
+#include "uvm_lite/test.hpp"
+
+namespace mppi::tb {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// One transaction file through one fresh model: the uvm test.
+class FileTest final : public uvm::Test {
+ public:
+  FileTest(uvm::ReportServer& reports, const RegressionOptions& o, const std::string& design, const TestInput& input,
+           std::optional<TraceWindow> trace)
+      : uvm::Test(input.name, reports), o_(o), design_(design), input_(input), trace_(std::move(trace)) {}
+
+  void build() override {
+    std::vector<std::string> args;
+    if (o_.x_seed) args = vl::x_random_args(*o_.x_seed);
+    model_ = vl::load_accel_model(vl::accel_plugin_path(design_), args);
+    if (trace_) model_->trace_window(trace_->file, trace_->from, trace_->to);
+    clock_ = std::make_unique<AccelClock>(*model_);
+    const hls::KernelParams kp = kernel_params(input_.file.params, model_->info().lanes());
+    env_ = std::make_unique<AccelEnvironment>(*model_, *clock_, reports(), kp, AccelEnvironment::Config{o_.watchdog, true});
+    const auto t0 = Clock::now();
+    const auto& txns = input_.file.transactions;
+    const std::size_t n = o_.transactions > 0 ? std::min<std::size_t>(o_.transactions, txns.size()) : txns.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      AccelTransaction t;
+      t.id = i;
+      t.source = name() + "#" + std::to_string(i);
+      t.kp = std::make_shared<const hls::KernelParams>(kp);
+      t.in = kernel_input(kp, txns[i].in);
+      if (input_.golden_domain.empty() || input_.golden_domain[i]) t.golden = txns[i].out;
+      env_->submit(t, o_.gap);
+    }
+    csim_seconds = seconds_since(t0);
+    run_start_ = Clock::now();
+  }
+  uvm::Environment& env() override { return *env_; }
+  void report() override {
+    sim_seconds = seconds_since(run_start_);
+    if (model_) {
+      cycles = model_->cycle();
+      model_->close_trace();
+    }
+  }
+  const AccelEnvironment* environment() const { return env_.get(); }
+  const vl::AccelModel* model() const { return model_.get(); }
+
+  double csim_seconds = 0, sim_seconds = 0;
+  std::uint64_t cycles = 0;
+
+ private:
+  const RegressionOptions& o_;
+  std::string design_;
+  const TestInput& input_;
+  std::optional<TraceWindow> trace_;
+  std::unique_ptr<vl::AccelModel> model_;
+  std::unique_ptr<AccelClock> clock_;
+  std::unique_ptr<AccelEnvironment> env_;
+  Clock::time_point run_start_ = Clock::now();
+};
+
+FileResult run_file(const RegressionOptions& o, const std::string& design, const TestInput& input,
+                    std::optional<TraceWindow> trace) {
+  const auto t0 = Clock::now();
+  FileResult r;
+  r.name = input.name;
+  uvm::ReportServer reports(nullptr);  // messages go to the reports, not interleaved on stderr
+  FileTest test(reports, o, design, input, std::move(trace));
+  test.run();
+  r.errors = reports.count(uvm::Severity::error) + reports.count(uvm::Severity::fatal);
+  r.messages = reports.messages();
+  r.cycles = test.cycles;
+  r.csim_seconds = test.csim_seconds;
+  r.sim_seconds = test.sim_seconds;
+  if (test.model()) r.design = test.model()->info().design;
+  if (const AccelEnvironment* env = test.environment())
+    for (const auto& [id, rec] : env->records()) r.records.push_back(rec);
+  r.wall_seconds = seconds_since(t0);
+  return r;
+}
+
+// The window around the first failing transaction: from 10 cycles before its ap_start to 10
+// after its ap_done (from reset to three design lengths on, when it never completed).
+TraceWindow failure_window(const RegressionOptions& o, const vl::AccelInfo& info, const FileResult& r) {
+  TraceWindow w{(fs::path(o.out) / (r.name + "_fail" + (info.fst ? ".fst" : ".vcd"))).string(), 0, 0};
+  for (const auto& t : r.records)
+    if (failed(r, t)) {
+      w.from = t.completed && t.timing.start > 10 ? t.timing.start - 10 : 0;
+      w.to = t.completed ? t.timing.done + 10 : t.timing.start + std::max<std::uint64_t>(info.cycles, 1000) * 3;
+      break;
+    }
+  if (w.to == 0) w.to = r.cycles;
+  return w;
+}
+
+// Rerun the file with a window around its first failing transaction: the same inputs and a
+// fresh model make the rerun cycle-identical. Only the trace is wanted from it.
+void rerun_with_trace(const RegressionOptions& o, const std::string& design, const vl::AccelInfo& info,
+                      const TestInput& input, FileResult& r) {
+  const TraceWindow w = failure_window(o, info, r);
+  fs::create_directories(o.out);
+  (void)run_file(o, design, input, w);
+  r.trace = w.file;
+  r.trace_from = w.from;
+  r.trace_to = w.to;
+}
+
+void print_progress(std::ostream& out, std::size_t done, std::size_t total, const FileResult& r, double elapsed) {
+  std::size_t pass = 0;
+  for (const auto& t : r.records) pass += !failed(r, t);
+  char line[256];
+  std::snprintf(line, sizeof line, "[%3zu/%zu] %-16s %2zu/%zu pass  %8llu cycles  %6.1f kcycles/s  (%.0f s)\n", done, total,
+                r.name.c_str(), pass, r.records.size(), static_cast<unsigned long long>(r.cycles),
+                r.sim_seconds > 0 ? r.cycles / r.sim_seconds / 1e3 : 0.0, elapsed);
+  out << line;
+  if (r.errors) out << "          first error: " << first_error(r, std::nullopt) << "\n";
+  if (!r.trace.empty())
+    out << "          trace: " << r.trace << " (cycles " << r.trace_from << ".." << r.trace_to << ")\n";
+  out << std::flush;
+}
+
+}  // namespace
+
+bool failed(const FileResult& f, const TransactionRecord& t) {
+  if (!t.completed) return true;
+  for (const auto& m : f.messages)
+    if (m.severity >= uvm::Severity::error && m.txn == t.id) return true;
+  return false;
+}
+
+std::string first_error(const FileResult& f, std::optional<std::uint64_t> txn) {
+  for (const auto& m : f.messages)
+    if (m.severity >= uvm::Severity::error && (!txn || m.txn == txn)) return "[" + m.id + "] " + m.text;
+  return "";
+}
+
+std::vector<FileResult> run_pool(const RegressionOptions& o, const std::string& design, const vl::AccelInfo& info,
+                                 const std::vector<TestInput>& tests, std::ostream& out) {
+  const auto t0 = Clock::now();
+  std::vector<FileResult> results(tests.size());
+  std::atomic<std::size_t> next{0}, finished{0};
+  std::mutex print;
+  auto worker = [&] {
+    if (o.jobs > 1) omp_set_num_threads(1);  // the workers are the parallelism
+    for (std::size_t i; (i = next++) < tests.size();) {
+      std::optional<TraceWindow> trace;
+      if (!o.trace.empty() && i == 0) trace = TraceWindow{o.trace, o.trace_from, o.trace_to};
+      FileResult r = run_file(o, design, tests[i], trace);
+      if (r.errors && o.trace_on_fail) rerun_with_trace(o, design, info, tests[i], r);
+      const std::size_t done = ++finished;
+      if (!o.quiet) {
+        const std::lock_guard<std::mutex> lock(print);
+        print_progress(out, done, tests.size(), r, seconds_since(t0));
+      }
+      results[i] = std::move(r);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 1; j < std::min<int>(o.jobs, static_cast<int>(tests.size())); ++j) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  return results;
+}
+
+}  // namespace mppi::tb
