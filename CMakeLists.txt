@@ -1,9 +1,8 @@
 cmake_minimum_required(VERSION 3.25)
 project(mppi_rtl VERSION 0.1.0 LANGUAGES CXX)
 
-# One build, variants by option (DEVELOPERS.md: options, not copies).
+# One build, variants by option rather than copies of the tree (README.md, "Build by hand").
 option(MPPI_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(MPPI_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(MPPI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -40,7 +39,4 @@ if(MPPI_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
-endif()
-if(MPPI_BUILD_BENCH)
-  find_package(benchmark REQUIRED)
 endif()

@@ -13,11 +13,13 @@ add_library(mppi_testbench
   testbench/regression.cpp
   testbench/regression_pool.cpp
   testbench/regression_report.cpp
+  testbench/regression_html.cpp
   testbench/rtl_controller.cpp
   testbench/random_transactions.cpp
 )
 target_include_directories(mppi_testbench PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mppi_testbench PUBLIC mppi_csim mppi_uvm_lite mppi_accel_loader OpenMP::OpenMP_CXX Threads::Threads)
+target_link_libraries(mppi_testbench PUBLIC mppi_csim mppi_uvm_lite mppi_accel_loader OpenMP::OpenMP_CXX Threads::Threads
+                      PRIVATE nlohmann_json::nlohmann_json)
 
 # The `mppi` command-line program: one executable, one file per subcommand.
 add_executable(mppi
@@ -33,7 +35,10 @@ add_executable(mppi
   cmd_csim_check.cpp
   cmd_rtl_gen.cpp
   cmd_regress.cpp
+  cmd_coverage_merge.cpp
   cmd_mutate.cpp
   cmd_rtl_bench.cpp
 )
 target_link_libraries(mppi PRIVATE mppi_testbench mppi_golden mppi_vectors mppi_csim mppi_rtl_gen mppi_mutation CLI11::CLI11 nlohmann_json::nlohmann_json)
+# Where the program writes by default (mppi record): the build tree, never the sources.
+target_compile_definitions(mppi PRIVATE MPPI_BINARY_DIR="${CMAKE_BINARY_DIR}")

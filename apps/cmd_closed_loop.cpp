@@ -1,6 +1,8 @@
-// mppi closed-loop: one test (a track and a start point) driven by one controller.
+// mppi closed-loop: one test (a track and a start point) driven by one controller. Exit status 1
+// when the lap fails.
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 
 #include "apps/common_options.hpp"
 #include "apps/run_support.hpp"
@@ -45,6 +47,7 @@ void register_closed_loop(CLI::App& app) {
     if (!o->plot.empty())
       write_track_svg(o->plot, track, {{controller->name(), "#d62728", r.path}},
                       track.name + " start " + std::to_string(o->start));
+    if (!r.success) throw std::runtime_error("closed-loop: the lap failed: " + r.failure);
   });
 }
 

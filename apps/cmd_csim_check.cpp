@@ -21,7 +21,7 @@ void register_csim_check(CLI::App& app) {
   auto o = std::make_shared<Opts>();
   auto* cmd = app.add_subcommand("csim-check", "recorded transactions through the C simulation vs golden, within tolerance");
   o->params.add_to(*cmd);
-  cmd->add_option("--vectors", o->vectors, "directory of recorded transactions")->capture_default_str();
+  cmd->add_option("--vectors", o->vectors, "recorded transactions: a directory of files, or one file")->capture_default_str();
   cmd->add_option("--kernel", o->kernel, "format knob, e.g. state=12 (state, control, cost, weight, cordic)");
   cmd->add_option("--lanes", o->lanes, "lane count P (results do not depend on it)")->capture_default_str();
   cmd->callback([o] {

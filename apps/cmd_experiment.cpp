@@ -62,7 +62,7 @@ void register_experiment(CLI::App& app) {
     std::vector<std::string> kernel;
     std::string shard = "0/1";
     std::string out = "experiment-out";
-    double min_success = 0.0;
+    double min_success = 1.0;
   };
   auto o = std::make_shared<Opts>();
   auto* cmd = app.add_subcommand("experiment", "run all closed-loop tests (every track x 11 start points)");
@@ -76,8 +76,9 @@ void register_experiment(CLI::App& app) {
   cmd->add_option("--out", o->out,
                   "directory for experiment_<controller>.json (per-test results, summary) and one SVG per track")
       ->capture_default_str();
-  cmd->add_option("--min-success", o->min_success, "exit non-zero when the success rate is below this (0..1)")
-      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--min-success", o->min_success, "exit 1 when a controller's success rate is below this (0..1)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   cmd->callback([o] {
     const Params p = o->params.resolve();
     const std::vector<Track> tracks = load_tracks(o->tracks);

@@ -15,14 +15,15 @@ void register_record(CLI::App& app) {
   struct Opts {
     ParamOptions params;
     std::string tracks = default_tracks_dir();
-    std::string out = std::string(MPPI_VECTORS_DIR) + "/transactions";
+    std::string out = std::string(MPPI_BINARY_DIR) + "/recorded";  // never the source tree by default
     int steps = 20;
   };
   auto o = std::make_shared<Opts>();
   auto* cmd = app.add_subcommand("record", "record the first control steps of every golden closed loop as vectors");
   o->params.add_to(*cmd);
   cmd->add_option("--tracks", o->tracks, "directory of track*.csv")->capture_default_str();
-  cmd->add_option("--out", o->out, "output directory")->capture_default_str();
+  cmd->add_option("--out", o->out, "output directory (vectors/transactions to replace the recorded set)")
+      ->capture_default_str();
   cmd->add_option("--steps", o->steps, "transactions per test")->check(CLI::Range(1, 100000))->capture_default_str();
   cmd->callback([o] {
     const Params p = o->params.resolve();

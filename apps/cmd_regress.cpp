@@ -1,5 +1,5 @@
 // mppi regress: the RTL regression over the recorded transactions (apps/testbench/regression.hpp).
-// Exit status 0 only when every transaction passed both checks.
+// Exit status 0 only when every transaction passed both checks; 2 for a usage error.
 #include <iostream>
 #include <stdexcept>
 
@@ -23,10 +23,16 @@ void register_regress(CLI::App& app) {
   for (const auto& d : vl::built_accel_designs()) designs += (designs.empty() ? "" : ", ") + d;
   auto* cmd = app.add_subcommand("regress", "recorded transactions through the Verilated accelerator: bit-exact vs the C "
                                             "simulation, within tolerance of golden; cycle table and reports");
-  cmd->add_option("--design", o->r.design, "built design (" + designs + ") or a model plugin .so")->capture_default_str();
-  cmd->add_option("--vectors", o->r.vectors, "directory of recorded transaction files")->capture_default_str();
-  cmd->add_option("--tests", o->r.tests, "all, none, a count (the first N files), or test names (e.g. track1_start00,track2)")
+  cmd->add_option("--design", o->r.design, "built design (" + designs + "), a model plugin .so, or auto")->capture_default_str();
+  cmd->add_option("--vectors", o->r.vectors, "recorded transactions: a directory of files, or one file")->capture_default_str();
+  cmd->add_option("--tests", o->r.tests,
+                  "all, none, a count (the first N files), or names and globs, comma-separated (track1_*,track2,"
+                  "random_s7)")
       ->capture_default_str();
+  cmd->add_flag("--list", o->r.list, "print the selected tests (after --tests and --shard) and stop");
+  cmd->add_flag("--rerun-failed", o->r.rerun_failed, "run the tests that failed in --out's last transactions.csv");
+  cmd->add_flag("-x,--stop-on-first-failure", o->r.stop_on_first_failure,
+                "start no new test after one fails (the rest are reported skipped)");
   cmd->add_option("--random", o->r.random_tests, "also run this many generated tests of 20 constrained-random transactions")
       ->capture_default_str();
   cmd->add_option("--random-seed", o->r.random_seed, "seed of the first generated test")->capture_default_str();
@@ -42,18 +48,29 @@ void register_regress(CLI::App& app) {
   auto* seed = cmd->add_option("--seed", o->seed, "random X initial values with this +verilator+seed+");
   cmd->add_option("--out", o->r.out, "report directory")->capture_default_str();
   cmd->add_option("--junit", o->r.junit, "also write the JUnit XML to this file");
-  cmd->add_flag("--trace-on-fail", o->r.trace_on_fail, "rerun a failing test tracing its first failing transaction");
-  cmd->add_option("--trace", o->r.trace, "trace the first selected test into this VCD/FST file");
+  cmd->add_flag("--trace-on-fail", o->r.trace_on_fail,
+                "rerun a failing test tracing its first failing transaction (<out>/<test>_fail.vcd and .gtkw)");
+  cmd->add_option("--fail-trace-format", o->r.fail_trace_format, "vcd or fst, for --trace-on-fail")->capture_default_str();
+  cmd->add_option("--trace", o->r.trace, "trace the first selected test into this file: .vcd or .fst (the extension "
+                                         "picks the format), with a GTKWave view .gtkw beside it");
   cmd->add_option("--trace-from", o->r.trace_from, "first traced cycle (of that test's run)");
   cmd->add_option("--trace-to", o->r.trace_to, "last traced cycle");
+  cmd->add_option("--trace-depth", o->r.trace_depth, "hierarchy levels traced (0: all)")->capture_default_str();
+  cmd->add_flag("--coverage", o->r.coverage,
+                "RTL code coverage (the design's coverage plugin, -DMPPI_RTL_COVERAGE=ON): <out>/coverage_rtl.dat");
   cmd->add_flag("--quiet,-q", o->r.quiet, "no per-test progress lines");
+  // A later value of an option replaces an earlier one, so a script's defaults can be
+  // overridden by arguments appended after them (ci/regress.sh).
+  for (CLI::Option* opt : cmd->get_options())
+    if (opt->get_expected_max() == 1) opt->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   cmd->callback([o, seed] {
     parse_shard(o->shard, o->r.shard, o->r.shards);
     o->r.random_params = profile(o->random_profile);
     if (seed->count()) o->r.x_seed = o->seed;
     const tb::RegressionSummary s = tb::run_regression(o->r, std::cout);
     if (!s.pass) throw std::runtime_error("regress: " + std::to_string(s.failed) + " of " + std::to_string(s.transactions) +
-                                          " transactions failed");
+                                          " transactions failed" +
+                                          (s.skipped_files ? ", " + std::to_string(s.skipped_files) + " test(s) not run" : ""));
   });
 }
 

@@ -37,13 +37,15 @@ void register_rtl_bench(CLI::App& app) {
   auto o = std::make_shared<Opts>();
   auto* cmd = app.add_subcommand("rtl-bench", "simulation speed of the Verilated accelerator, bare and under the testbench");
   cmd->add_option("--design", o->design, "built design, plugin .so, or auto (from the vectors' K and N)")->capture_default_str();
-  cmd->add_option("--vectors", o->vectors, "transaction file to replay")->capture_default_str();
+  cmd->add_option("--vectors", o->vectors, "transactions to replay: a file, or a directory (its first file)")
+      ->capture_default_str();
   cmd->add_option("--transactions", o->transactions, "transactions per repetition")->capture_default_str()->check(CLI::Range(1, 100000));
   cmd->add_option("--repeat", o->repeat, "repetitions (the median is reported)")->capture_default_str()->check(CLI::Range(1, 1000));
   cmd->callback([o] {
     using Clock = std::chrono::steady_clock;
-    const vectors::TransactionFile file = vectors::load_transactions(o->vectors);
-    const std::string design = o->design == "auto" ? tb::design_for(file.params.K, file.params.N) : o->design;
+    const vectors::TransactionFile file = vectors::load_transactions(tb::select_tests(o->vectors, "1").front());
+    const std::string design =
+        tb::design_flavour(o->design == "auto" ? tb::design_for(file.params.K, file.params.N) : o->design, "", false);
     const auto probe = vl::load_accel_model(vl::accel_plugin_path(design));
     const hls::KernelParams kp = kernel_params(file.params, probe->info().lanes());
     std::printf("rtl-bench: design '%s' (K=%d N=%d P=%d), %d transactions x %d repetitions, Verilator threads %d\n",

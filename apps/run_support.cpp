@@ -33,7 +33,10 @@ std::vector<Track> load_tracks(const std::string& dir) {
 
 std::vector<vectors::TransactionFile> load_recorded(const std::string& dir, const Params& p) {
   std::vector<vectors::TransactionFile> files;
-  for (const auto& path : vectors::list_transaction_files(dir)) {
+  std::error_code ec;
+  const std::vector<std::string> paths =
+      std::filesystem::is_regular_file(dir, ec) ? std::vector<std::string>{dir} : vectors::list_transaction_files(dir);
+  for (const auto& path : paths) {
     files.push_back(vectors::load_transactions(path));
     vectors::require_params(files.back(), p, path);
   }

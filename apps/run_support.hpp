@@ -22,7 +22,8 @@ std::vector<Track> load_tracks(const std::string& dir);
 // Track number (1-based) from a name like "track3"; 0 when the name has no number.
 int track_number(const std::string& name);
 
-// Every transaction file of a directory, each checked to carry exactly the parameters `p`.
+// Every transaction file of a directory (or the one file named), each checked to carry exactly
+// the parameters `p`.
 std::vector<vectors::TransactionFile> load_recorded(const std::string& dir, const Params& p);
 
 // Controller factory by name: golden, csim (the fixed-point kernel with `knobs`), csim-double.

@@ -15,6 +15,7 @@ void register_csim_check(CLI::App& app);
 void register_rtl_gen(CLI::App& app);
 void register_regress(CLI::App& app);
 void register_mutate(CLI::App& app);
+void register_coverage_merge(CLI::App& app);
 void register_rtl_bench(CLI::App& app);
 
 }  // namespace mppi::cli

@@ -19,7 +19,7 @@ CLANGXX=$(command -v clang++ || command -v clang++-14)
 if [ ! -f "$BUILD_DIR/CMakeCache.txt" ] || [ ! -f "$BUILD_DIR/cmake_install.cmake" ]; then
   rm -f "$BUILD_DIR/CMakeCache.txt"
   cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$CLANGXX" \
-        -DMPPI_FUZZ=ON -DMPPI_BUILD_BENCH=OFF >/dev/null
+        -DMPPI_FUZZ=ON >/dev/null
 fi
 targets=(transaction_file track)
 cmake --build "$BUILD_DIR" -j "$(nproc)" --target "${targets[@]/#/fuzz_}"

@@ -3,11 +3,12 @@
 #   - the full RTL regression (all 55 x 20 recorded transactions), and again under five X seeds
 #     (random initial values: the cycle-by-cycle results must be identical to the unseeded run),
 #   - the closed-loop experiment over all 55 tests with golden, csim and the RTL in the loop
-#     side by side (cycles per step, latency at 200 MHz; about 25 minutes for the rtl row),
+#     side by side (cycles per step, latency at the design's clock; about 25 minutes for the rtl row),
+#   - RTL code coverage of the paper design on every recorded transaction (ci/coverage.sh),
 #   - the mutation run (ci/mutation.sh), the sanitizer build (ci/sanitize.sh), fuzzing
 #     (ci/fuzz.sh), the precision sweep and the benchmarks.
 # Writes a Markdown summary with the tables and links into $OUT (default build/nightly).
-# SKIP="mutation fuzz precision" leaves parts out.
+# SKIP="mutation fuzz precision coverage" leaves parts out.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ci/setup.sh
@@ -34,6 +35,9 @@ for seed in 1 7 42 1234 987654321; do
     status["x_seed_$seed"]="FAIL (results differ from the unseeded run)"
   fi
 done
+# RTL code coverage of the paper design on every recorded transaction (its coverage plugin is
+# built here): per-module line / branch / toggle percentages, lcov info, genhtml HTML.
+skip coverage || timed coverage env DESIGN=paper OUT="$OUT/coverage" ci/coverage.sh > "$OUT/coverage.txt" 2>&1
 timed experiment "$MPPI" experiment --profile paper --controller golden,csim,rtl --min-success 0.95 \
   --out "$OUT/experiment" > "$OUT/experiment.txt" 2> "$OUT/experiment.log"
 skip mutation || timed mutation env MUTATION_OUT="$OUT/mutation" ci/mutation.sh > "$OUT/mutation.txt" 2>&1
@@ -49,10 +53,11 @@ timed rtl_bench "$MPPI" rtl-bench --repeat 5 > "$OUT/rtl_bench.txt" 2>&1
   echo "| part | status | wall (s) |"; echo "|---|---|---|"
   for k in "${!wall[@]}"; do echo "| $k | ${status[$k]} | ${wall[$k]} |"; done | sort
   echo
-  echo "## RTL regression ([junit](regress/junit.xml), [csv](regress/transactions.csv), [coverage](regress/coverage.txt))"
+  echo "## RTL regression ([summary](regress/index.html), [junit](regress/junit.xml), [csv](regress/transactions.csv), [coverage](regress/coverage.txt))"
   echo '```'; grep -v '^\[' "$OUT/regress.txt" || true; echo '```'
   echo "## Closed loop: golden, csim, rtl ([plots](experiment/))"; grep '^|' "$OUT/experiment.txt" || true; echo
   if [[ -f "$OUT/mutation/summary.md" ]]; then echo "## Mutation ([table](mutation/summary.md))"; grep -i 'kill\|surviv' "$OUT/mutation/summary.md" | head -20 || true; echo; fi
+  echo "## RTL code coverage, paper design ([HTML](coverage/html/index.html))"; cat "$OUT/coverage/coverage.md" 2>/dev/null || echo skipped; echo
   echo "## Sanitizers"; echo '```'; tail -n 5 "$OUT/sanitize.txt" 2>/dev/null || echo skipped; echo '```'
   echo "## Fuzzing"; echo '```'; tail -n 8 "$OUT/fuzz.txt" 2>/dev/null || echo skipped; echo '```'
   echo "## Simulation speed"; echo '```'; tail -n 1 "$OUT/rtl_bench.txt"; echo '```'

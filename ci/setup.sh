@@ -4,8 +4,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(cmake g++ make ccache verilator iverilog yosys libeigen3-dev libgtest-dev libbenchmark-dev
-          libcli11-dev nlohmann-json3-dev)
+# gtkwave: vcd2fst/fst2vcd read traces back in ctest; libxml2-utils: xmllint validates the JUnit
+# files; lcov: lcov info and genhtml for RTL code coverage (ci/coverage.sh); chromium renders
+# the regression's index.html in ctest (headless); python3 runs the report checks.
+packages=(cmake g++ make ccache verilator iverilog yosys libeigen3-dev libgtest-dev libcli11-dev nlohmann-json3-dev
+          gtkwave libxml2-utils lcov chromium python3)
 ci/install_packages.sh setup "${packages[@]}"
 
 BUILD_DIR=${BUILD_DIR:-build}

@@ -131,6 +131,30 @@ if(verilator_FOUND)
   add_test(NAME Regress.CiRecorded
            COMMAND mppi regress --vectors ${PROJECT_SOURCE_DIR}/vectors/transactions_ci --quiet
                    --out ${CMAKE_CURRENT_BINARY_DIR}/regress_ci)
+  # The daily uses (issue 11): waveforms in real time with a GTKWave view, schema-valid JUnit and
+  # RFC 4180 CSV, RTL code and functional coverage, the command line's errors and selection
+  # (tests/reports/*.sh, each on the ci design, seconds each).
+  set(_reports ${CMAKE_CURRENT_SOURCE_DIR}/reports)
+  set(_ci_vectors ${PROJECT_SOURCE_DIR}/vectors/transactions_ci)
+  add_test(NAME Reports.TraceRealTimeAndView
+           COMMAND ${_reports}/trace_check.sh $<TARGET_FILE:mppi> ${_ci_vectors} ${CMAKE_CURRENT_BINARY_DIR}/trace_check)
+  add_test(NAME Reports.JUnitCsvJsonl
+           COMMAND ${_reports}/reports_check.sh $<TARGET_FILE:mppi> ${_ci_vectors} ${CMAKE_CURRENT_SOURCE_DIR}/junit/junit.xsd
+                   ${CMAKE_CURRENT_BINARY_DIR}/reports_check)
+  add_test(NAME Reports.CliErrorsAndSelection
+           COMMAND ${_reports}/cli_check.sh $<TARGET_FILE:mppi> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_check)
+  find_program(MPPI_CHROMIUM NAMES chromium chromium-browser)
+  if(MPPI_CHROMIUM)
+    add_test(NAME Reports.IndexHtmlRenders
+             COMMAND ${_reports}/html_check.sh $<TARGET_FILE:mppi> ${_ci_vectors} ${CMAKE_CURRENT_BINARY_DIR}/html_check)
+  else()
+    message(STATUS "chromium not found: Reports.IndexHtmlRenders is not registered (apt-get install chromium)")
+  endif()
+  if(MPPI_RTL_COVERAGE AND "ci" IN_LIST MPPI_COVERAGE_DESIGNS)
+    add_test(NAME Reports.Coverage
+             COMMAND ${_reports}/coverage_check.sh $<TARGET_FILE:mppi> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                     ${CMAKE_CURRENT_BINARY_DIR}/coverage_check)
+  endif()
   add_test(NAME ClosedLoop.RtlInTheLoop
            COMMAND mppi closed-loop --track ${PROJECT_SOURCE_DIR}/vectors/tracks/track1.csv --controller rtl)
   set_tests_properties(ClosedLoop.RtlInTheLoop PROPERTIES PASS_REGULAR_EXPRESSION "\\(rtl\\): success")

@@ -223,10 +223,18 @@ TEST(Testbench, TraceWindowNamesTheStages) {
   for (const char* name : {" phase_name ", " stage1_noise ", " stage2_rollout ", " stage3_weight ", " stage4_update ",
                            " ap_start ", " ap_done ", " state "})
     EXPECT_NE(vcd.find(name), std::string::npos) << name;
-  // Times are 2 * cycle: nothing before the window, nothing after it.
-  EXPECT_NE(vcd.find("\n#860\n"), std::string::npos);
-  EXPECT_EQ(vcd.find("\n#858\n"), std::string::npos);
-  EXPECT_EQ(vcd.find("\n#1722\n"), std::string::npos);
+  // Real time: cycle c's rising edge at c periods of the design's clock (200 MHz: 5000 ps),
+  // the falling edge half a period later; nothing before the window, nothing after it.
+  EXPECT_NE(vcd.find("$timescale 1ps $end"), std::string::npos);
+  EXPECT_NE(vcd.find("\n#2150000\n"), std::string::npos);  // cycle 430
+  EXPECT_NE(vcd.find("\n#4302500\n"), std::string::npos);  // cycle 860, falling edge
+  EXPECT_EQ(vcd.find("\n#2145000\n"), std::string::npos);  // cycle 429
+  EXPECT_EQ(vcd.find("\n#4305000\n"), std::string::npos);  // cycle 861
+  // The view beside it names the stage signals and shows phase_name as ASCII.
+  const std::string view = slurp(o.out + "/t1.gtkw");
+  EXPECT_NE(view.find("TOP.mppi_accel.phase_name[47:0]"), std::string::npos) << view;
+  EXPECT_NE(view.find("@820\nTOP.mppi_accel.phase_name"), std::string::npos) << view;
+  EXPECT_NE(view.find("TOP.mppi_accel.stage4_update"), std::string::npos) << view;
 }
 
 // The generator: deterministic, half of it inside the golden tolerance's domain, and it reaches
@@ -247,7 +255,7 @@ TEST(Testbench, RandomTransactionsCloseTheCoverage) {
   EXPECT_TRUE(s.pass) << log.str();
   EXPECT_EQ(s.transactions, 120u);
   const std::string cov = slurp(o.out + "/coverage.txt");
-  for (const char* bin : {"at_min [-1, -1]: 0", "at_max [1, 1]: 0", "over_50pct [257, 512]: 0"})
+  for (const char* bin : {"at_min [-1]: 0", "at_max [1]: 0", "over_50pct [257, 512]: 0"})
     EXPECT_EQ(cov.find(bin), std::string::npos) << bin << " not hit:\n" << cov;
 }
 

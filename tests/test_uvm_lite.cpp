@@ -24,6 +24,8 @@
 #include "uvm_lite/ap_memory.hpp"
 #include "uvm_lite/cosim_report.hpp"
 #include "uvm_lite/coverage.hpp"
+#include "uvm_lite/csv.hpp"
+#include "uvm_lite/junit.hpp"
 #include "uvm_lite/driver.hpp"
 #include "uvm_lite/environment.hpp"
 #include "uvm_lite/monitor.hpp"
@@ -313,10 +315,18 @@ TEST(UvmLiteAdder, CosimReportFilesAreCompleteAndAtomic) {
   EXPECT_NE(text.find("0.036"), std::string::npos) << text;  // 9 cycles at 250 MHz in us
   const std::string csv = slurp(dir / "cosim.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
-  EXPECT_NE(csv.find("\n2,"), std::string::npos);
+  EXPECT_TRUE(csv.starts_with("format_version,transaction,")) << csv;
+  EXPECT_NE(csv.find("\n2,2,"), std::string::npos);
   EXPECT_NE(csv.find(",9,12,0.0360,0.0480,pass\n"), std::string::npos) << csv;
   const std::string xml = slurp(dir / "cosim.xml");
-  EXPECT_NE(xml.find("tests=\"4\" failures=\"0\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("tests=\"4\" failures=\"0\" errors=\"0\" skipped=\"0\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("hostname=\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("sim_time_ns=36"), std::string::npos) << xml;  // 9 cycles at 250 MHz
+  // Valid against the project's JUnit schema (Jenkins' junit-10 shape), when xmllint is here.
+  if (std::system("command -v xmllint >/dev/null 2>&1") == 0) {
+    const std::string cmd = "xmllint --noout --schema " MPPI_SOURCE_DIR "/tests/junit/junit.xsd " + (dir / "cosim.xml").string();
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << xml;
+  }
   for (const auto& e : fs::directory_iterator(dir))
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
   fs::remove_all(dir);
@@ -496,6 +506,72 @@ TEST(UvmLiteCoverage, BinsCrossesAndGoals) {
   EXPECT_EQ(j["crosses"][0]["bins"][1]["hits"], 1);
   EXPECT_EQ(j["coverpoints"][1]["at_least"], 2);
   EXPECT_NE(cov.text().find("goals met"), std::string::npos);
+}
+
+TEST(UvmLiteCoverage, BinsMayNotOverlapAndBoundsRead) {
+  uvm::CoverageCollector cov("unit");
+  EXPECT_THROW(cov.coverpoint("w", {uvm::Bin::range("few", 2, 2), uvm::Bin::range("some", 2, 8)}), std::invalid_argument);
+  EXPECT_THROW(cov.coverpoint("e", {uvm::Bin::range("empty", 3, 2)}), std::invalid_argument);
+  cov.coverpoint("s", {uvm::Bin::value("none", 0), uvm::Bin::at_least("some", 1)});
+  cov.sample({5});
+  EXPECT_NE(cov.text().find("some [1, +inf): 1"), std::string::npos) << cov.text();
+  EXPECT_EQ(cov.text().find("9223372036854775807"), std::string::npos);
+  const auto j = nlohmann::json::parse(cov.json());
+  EXPECT_EQ(j["format_version"], 2);
+  EXPECT_TRUE(j["coverpoints"][0]["bins"][1]["hi"].is_null());
+}
+
+TEST(UvmLiteCoverage, MergeAddsHitsOfTheSameBins) {
+  auto make = [] {
+    uvm::CoverageCollector c("m");
+    c.coverpoint("x", uvm::uniform_bins("x", 0, 9, 2));
+    c.coverpoint("y", {uvm::Bin::value("zero", 0), uvm::Bin::at_least("pos", 1)});
+    c.cross("x_y", {"x", "y"});
+    return c;
+  };
+  uvm::CoverageCollector a = make(), b = make();
+  a.sample({1, 0});
+  b.sample({7, 3});
+  b.sample({8, 0});
+  uvm::CoverageCollector m = uvm::CoverageCollector::from_json(a.json());
+  m.merge(uvm::CoverageCollector::from_json(b.json()));
+  EXPECT_EQ(m.samples(), 3u);
+  EXPECT_EQ(m.point("x").bins[1].hits, 2u);
+  EXPECT_EQ(m.cross_of("x_y").hits, (std::vector<std::uint64_t>{1, 1, 0, 1}));
+  EXPECT_EQ(m.json(), [&] { uvm::CoverageCollector c = make(); c.sample({1, 0}); c.sample({7, 3}); c.sample({8, 0}); return c.json(); }());
+  uvm::CoverageCollector other("m");
+  other.coverpoint("x", uvm::uniform_bins("x", 0, 9, 3));
+  EXPECT_THROW(m.merge(other), std::invalid_argument);
+}
+
+TEST(UvmLiteReports, CsvQuotesAsRfc4180) {
+  uvm::CsvWriter w(3, {"name", "note"});
+  w.row({"a,b", "say \"hi\"\nthen go"});
+  w.row({"plain", ""});
+  EXPECT_EQ(w.text(), "format_version,name,note\n3,\"a,b\",\"say \"\"hi\"\"\nthen go\"\n3,plain,\n");
+  const auto rows = uvm::parse_csv(w.text());
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1][1], "a,b");
+  EXPECT_EQ(rows[1][2], "say \"hi\"\nthen go");
+  EXPECT_EQ(rows[2][2], "");
+  EXPECT_THROW(w.row({"one"}), std::logic_error);
+}
+
+TEST(UvmLiteReports, JUnitCountsComeFromTheCases) {
+  uvm::JUnitSuite s;
+  s.name = "suite";
+  s.time = 1.5;
+  s.properties = {{"sim_time_ns", "42"}};
+  s.cases.push_back({"c", "ok", 0.25, uvm::JUnitCase::Result::pass, "", "", "", "", {}});
+  s.cases.push_back({"c", "bad", 1e-7, uvm::JUnitCase::Result::failure, "x <> y", "csim", "field 'u' index 2\nmore", "trace: t.vcd", {{"sim_time_ns", "5"}}});
+  s.cases.push_back({"c", "lost", 0, uvm::JUnitCase::Result::error, "not completed", "", "", "", {}});
+  s.cases.push_back({"c", "later", 0, uvm::JUnitCase::Result::skipped, "not run", "", "", "", {}});
+  const std::string x = uvm::junit_xml("all", {s});
+  EXPECT_NE(x.find("<testsuites name=\"all\" tests=\"4\" failures=\"1\" errors=\"1\" skipped=\"1\" time=\"1.500000\">"), std::string::npos) << x;
+  EXPECT_NE(x.find("<failure message=\"x &lt;&gt; y\" type=\"csim\">field &apos;u&apos; index 2\nmore</failure>"), std::string::npos) << x;
+  EXPECT_NE(x.find("<system-out>sim_time_ns=5\ntrace: t.vcd</system-out>"), std::string::npos) << x;
+  EXPECT_NE(x.find("time=\"0.000000\""), std::string::npos) << x;  // never 1e-07
+  EXPECT_NE(x.find("timestamp=\"20"), std::string::npos) << x;
 }
 
 TEST(UvmLiteScoreboard, ToleranceAndLengthDifferences) {

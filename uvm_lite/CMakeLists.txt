@@ -3,6 +3,8 @@
 add_library(mppi_uvm_lite STATIC
   cosim_report.cpp
   coverage.cpp
+  csv.cpp
+  junit.cpp
   environment.cpp
   report_server.cpp
   scoreboard.cpp

@@ -6,7 +6,8 @@
 #include <sstream>
 
 #include "common/atomic_file.hpp"
-#include "common/text.hpp"
+#include "uvm_lite/csv.hpp"
+#include "uvm_lite/junit.hpp"
 
 namespace mppi::uvm {
 
@@ -103,59 +104,53 @@ std::string CosimReport::text() const {
 }
 
 std::string CosimReport::csv() const {
-  std::ostringstream s;
-  s << "transaction,start_cycle,ready_cycle,done_cycle,latency_cycles,interval_cycles,"
-       "latency_us,interval_us,status\n";
-  for (const auto& t : timings_) {
-    s << t.id << "," << t.start << "," << t.ready << "," << t.done << "," << t.latency() << ","
-      << (t.interval ? std::to_string(*t.interval) : "") << ","
-      << num(us(static_cast<double>(t.latency())), 4) << ","
-      << (t.interval ? num(us(static_cast<double>(*t.interval)), 4) : "") << ","
-      << (reports_.failed(t.id) ? "fail" : "pass") << "\n";
-  }
-  return s.str();
+  CsvWriter csv(2, {"transaction", "start_cycle", "ready_cycle", "done_cycle", "latency_cycles", "interval_cycles",
+                    "latency_us", "interval_us", "status"});
+  for (const auto& t : timings_)
+    csv.row({std::to_string(t.id), std::to_string(t.start), std::to_string(t.ready), std::to_string(t.done),
+             std::to_string(t.latency()), t.interval ? std::to_string(*t.interval) : "",
+             num(us(static_cast<double>(t.latency())), 4),
+             t.interval ? num(us(static_cast<double>(*t.interval)), 4) : "", reports_.failed(t.id) ? "fail" : "pass"});
+  return csv.text();
 }
 
 std::string CosimReport::junit(const std::string& suite) const {
   std::set<std::uint64_t> completed;
   for (const auto& t : timings_) completed.insert(t.id);
-  std::string protocol;  // errors not attached to a completed transaction
+  JUnitSuite s;
+  s.name = suite;
+  s.properties = {{"design", design_}, {"clock_mhz", num(clock_mhz_, 3)},
+                  {"sim_time_ns", num(us(static_cast<double>(total_cycles())) * 1e3, 3)}};
+  for (const auto& t : timings_) {
+    JUnitCase c;
+    c.classname = design_;
+    c.name = "transaction_" + std::to_string(t.id);
+    c.properties = {{"sim_time_ns", num(us(static_cast<double>(t.latency())) * 1e3, 3)},
+                    {"latency_cycles", std::to_string(t.latency())}};
+    for (const auto& m : reports_.messages())
+      if (m.severity >= Severity::error && m.txn == t.id) c.body += "[" + m.id + "] " + m.text + "\n";
+    if (reports_.failed(t.id)) {
+      c.result = JUnitCase::Result::failure;
+      c.message = c.body.empty() ? "failed" : c.body.substr(0, c.body.find('\n'));
+    }
+    s.cases.push_back(std::move(c));
+  }
+  // Errors not attached to a completed transaction (a timed-out one, the protocol).
+  JUnitCase p;
+  p.classname = design_;
+  p.name = "protocol";
   std::size_t protocol_errors = 0;
   for (const auto& m : reports_.messages())
     if (m.severity >= Severity::error && (!m.txn || !completed.count(*m.txn))) {
       ++protocol_errors;
-      protocol += std::string(to_string(m.severity)) + " @" + std::to_string(m.cycle) + " [" +
-                  m.id + "] " + m.text + "\n";
+      p.body += std::string(to_string(m.severity)) + " @" + std::to_string(m.cycle) + " [" + m.id + "] " + m.text + "\n";
     }
-  std::size_t failures = protocol_errors > 0;
-  for (const auto& t : timings_) failures += reports_.failed(t.id);
-
-  std::ostringstream s;
-  s << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-    << "<testsuite name=\"" << xml_escape(suite) << "\" tests=\"" << timings_.size() + 1
-    << "\" failures=\"" << failures << "\" errors=\"0\" time=\""
-    << num(us(static_cast<double>(total_cycles())) * 1e-6, 9) << "\">\n";
-  for (const auto& t : timings_) {
-    s << "  <testcase classname=\"" << xml_escape(design_) << "\" name=\"transaction_" << t.id
-      << "\" time=\"" << num(us(static_cast<double>(t.latency())) * 1e-6, 9) << "\"";
-    std::string text;
-    for (const auto& m : reports_.messages())
-      if (m.severity >= Severity::error && m.txn == t.id) text += m.text + "\n";
-    if (text.empty()) {
-      s << "/>\n";
-    } else {
-      s << ">\n    <failure message=\"mismatch or protocol error\">" << xml_escape(text)
-        << "</failure>\n  </testcase>\n";
-    }
+  if (protocol_errors) {
+    p.result = JUnitCase::Result::failure;
+    p.message = std::to_string(protocol_errors) + " error(s): " + p.body.substr(0, p.body.find('\n'));
   }
-  s << "  <testcase classname=\"" << xml_escape(design_) << "\" name=\"protocol\"";
-  if (protocol_errors == 0)
-    s << "/>\n";
-  else
-    s << ">\n    <failure message=\"" << protocol_errors << " error(s)\">" << xml_escape(protocol)
-      << "</failure>\n  </testcase>\n";
-  s << "</testsuite>\n";
-  return s.str();
+  s.cases.push_back(std::move(p));
+  return junit_xml(suite, {s});
 }
 
 void CosimReport::write(const std::string& prefix, const std::string& suite) const {

@@ -1,7 +1,8 @@
 // CosimReport: the Vitis C/RTL co-simulation report for one design: status, latency and
-// interval min/avg/max in cycles and microseconds at a given clock, a per-transaction CSV and
-// JUnit XML (one test case per transaction plus one for protocol errors not tied to a
-// completed transaction). Every file is written atomically.
+// interval min/avg/max in cycles and microseconds at a given clock, a per-transaction CSV
+// (csv.hpp) and JUnit XML (junit.hpp: one test case per transaction plus one for protocol
+// errors not tied to a completed transaction; simulated time as sim_time_ns). Every file is
+// written atomically.
 #pragma once
 
 #include <cstdint>

@@ -1,6 +1,7 @@
 #include "uvm_lite/coverage.hpp"
 
 #include <cstdio>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -21,6 +22,36 @@ std::string fmt_percent(double p) {
 }
 
 }  // namespace
+
+Bin Bin::at_least(std::string name, std::int64_t lo) {
+  return {std::move(name), lo, std::numeric_limits<std::int64_t>::max()};
+}
+
+std::string Bin::bounds() const {
+  constexpr auto kMin = std::numeric_limits<std::int64_t>::min();
+  constexpr auto kMax = std::numeric_limits<std::int64_t>::max();
+  std::string s;
+  if (lo == hi) {
+    s += '[';
+    s += std::to_string(lo);
+    s += ']';
+    return s;
+  }
+  if (lo == kMin) {
+    s += "(-inf";
+  } else {
+    s += '[';
+    s += std::to_string(lo);
+  }
+  s += ", ";
+  if (hi == kMax) {
+    s += "+inf)";
+  } else {
+    s += std::to_string(hi);
+    s += ']';
+  }
+  return s;
+}
 
 std::vector<Bin> uniform_bins(const std::string& prefix, std::int64_t lo, std::int64_t hi,
                               unsigned count) {
@@ -51,6 +82,14 @@ double Cross::coverage() const {
 void CoverageCollector::coverpoint(std::string name, std::vector<Bin> bins,
                                    CoverOptions options) {
   if (!crosses_.empty()) throw std::logic_error("coverpoint added after a cross");
+  for (std::size_t i = 0; i < bins.size(); ++i) {
+    if (bins[i].lo > bins[i].hi)
+      throw std::invalid_argument(name + ": bin " + bins[i].name + " is empty (lo > hi)");
+    for (std::size_t j = 0; j < i; ++j)
+      if (bins[i].lo <= bins[j].hi && bins[j].lo <= bins[i].hi)
+        throw std::invalid_argument(name + ": bins " + bins[j].name + " " + bins[j].bounds() + " and " + bins[i].name +
+                                    " " + bins[i].bounds() + " overlap");
+  }
   points_.push_back({std::move(name), std::move(bins), options, {}});
 }
 
@@ -144,8 +183,8 @@ std::string CoverageCollector::text() const {
     s << "  coverpoint " << p.name << ": " << fmt_percent(p.coverage()) << " (goal "
       << fmt_percent(p.options.goal) << ", at_least " << p.options.at_least << ")\n";
     for (const auto& b : p.bins)
-      s << "    " << (b.hits >= p.options.at_least ? "   " : "-- ") << b.name << " [" << b.lo
-        << ", " << b.hi << "]: " << b.hits << "\n";
+      s << "    " << (b.hits >= p.options.at_least ? "   " : "-- ") << b.name << " " << b.bounds()
+        << ": " << b.hits << "\n";
   }
   for (const auto& c : crosses_) {
     s << "  cross " << c.name << ": " << fmt_percent(c.coverage()) << " (goal "
@@ -159,12 +198,16 @@ std::string CoverageCollector::text() const {
 
 std::string CoverageCollector::json() const {
   using nlohmann::json;
-  json j{{"name", name_}, {"samples", samples_}, {"coverage", coverage()},
+  const auto bound = [](std::int64_t v) {
+    return v == std::numeric_limits<std::int64_t>::min() || v == std::numeric_limits<std::int64_t>::max() ? json(nullptr)
+                                                                                                       : json(v);
+  };
+  json j{{"format_version", 2}, {"name", name_}, {"samples", samples_}, {"coverage", coverage()},
          {"goals_met", goals_met()}, {"coverpoints", json::array()}, {"crosses", json::array()}};
   for (const auto& p : points_) {
     json bins = json::array();
     for (const auto& b : p.bins)
-      bins.push_back({{"name", b.name}, {"lo", b.lo}, {"hi", b.hi}, {"hits", b.hits}});
+      bins.push_back({{"name", b.name}, {"lo", bound(b.lo)}, {"hi", bound(b.hi)}, {"hits", b.hits}});
     j["coverpoints"].push_back({{"name", p.name}, {"coverage", p.coverage()},
                                 {"goal", p.options.goal}, {"at_least", p.options.at_least},
                                 {"bins", bins}});
@@ -187,6 +230,58 @@ std::string CoverageCollector::json() const {
                             {"bins", bins}});
   }
   return j.dump(2) + "\n";
+}
+
+CoverageCollector CoverageCollector::from_json(const std::string& text) {
+  using nlohmann::json;
+  const json j = json::parse(text);
+  if (j.value("format_version", 0) != 2)
+    throw std::invalid_argument("coverage JSON: format_version " + std::to_string(j.value("format_version", 0)) +
+                                ", expected 2");
+  CoverageCollector c(j.at("name").get<std::string>());
+  const auto bound = [](const json& v, std::int64_t unbounded) { return v.is_null() ? unbounded : v.get<std::int64_t>(); };
+  for (const auto& p : j.at("coverpoints")) {
+    std::vector<Bin> bins;
+    for (const auto& b : p.at("bins"))
+      bins.push_back({b.at("name").get<std::string>(), bound(b.at("lo"), std::numeric_limits<std::int64_t>::min()),
+                      bound(b.at("hi"), std::numeric_limits<std::int64_t>::max()), b.at("hits").get<std::uint64_t>()});
+    c.coverpoint(p.at("name").get<std::string>(), std::move(bins),
+                 {p.at("at_least").get<std::uint64_t>(), p.at("goal").get<double>()});
+  }
+  for (const auto& x : j.at("crosses")) {
+    c.cross(x.at("name").get<std::string>(), x.at("of").get<std::vector<std::string>>(),
+            {x.at("at_least").get<std::uint64_t>(), x.at("goal").get<double>()});
+    Cross& cr = c.crosses_.back();
+    const auto& bins = x.at("bins");
+    if (bins.size() != cr.hits.size()) throw std::invalid_argument("coverage JSON: cross " + cr.name + " has the wrong bin count");
+    for (std::size_t i = 0; i < cr.hits.size(); ++i) cr.hits[i] = bins[i].at("hits").get<std::uint64_t>();
+  }
+  c.samples_ = j.at("samples").get<std::uint64_t>();
+  return c;
+}
+
+void CoverageCollector::merge(const CoverageCollector& o) {
+  const auto differ = [&](const std::string& what) {
+    throw std::invalid_argument("coverage " + name_ + ": cannot merge " + o.name_ + ", " + what + " differ");
+  };
+  if (o.name_ != name_) differ("the names");
+  if (o.points_.size() != points_.size() || o.crosses_.size() != crosses_.size()) differ("the coverpoints");
+  for (std::size_t p = 0; p < points_.size(); ++p) {
+    const Coverpoint &a = points_[p], &b = o.points_[p];
+    if (a.name != b.name || a.bins.size() != b.bins.size()) differ("coverpoints " + a.name + " and " + b.name);
+    for (std::size_t i = 0; i < a.bins.size(); ++i)
+      if (a.bins[i].name != b.bins[i].name || a.bins[i].lo != b.bins[i].lo || a.bins[i].hi != b.bins[i].hi)
+        differ("the bins of " + a.name + " (" + a.bins[i].name + " " + a.bins[i].bounds() + " vs " + b.bins[i].name +
+               " " + b.bins[i].bounds() + ")");
+  }
+  for (std::size_t x = 0; x < crosses_.size(); ++x)
+    if (crosses_[x].name != o.crosses_[x].name || crosses_[x].hits.size() != o.crosses_[x].hits.size())
+      differ("crosses " + crosses_[x].name + " and " + o.crosses_[x].name);
+  for (std::size_t p = 0; p < points_.size(); ++p)
+    for (std::size_t i = 0; i < points_[p].bins.size(); ++i) points_[p].bins[i].hits += o.points_[p].bins[i].hits;
+  for (std::size_t x = 0; x < crosses_.size(); ++x)
+    for (std::size_t i = 0; i < crosses_[x].hits.size(); ++i) crosses_[x].hits[i] += o.crosses_[x].hits[i];
+  samples_ += o.samples_;
 }
 
 void CoverageCollector::write(const std::string& text_path, const std::string& json_path) const {

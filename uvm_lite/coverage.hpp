@@ -13,14 +13,16 @@ namespace mppi::uvm {
 
 struct Bin {
   std::string name;
-  std::int64_t lo;  // inclusive
-  std::int64_t hi;  // inclusive
+  std::int64_t lo;  // inclusive; INT64_MIN: unbounded below ("-inf" in reports, null in JSON)
+  std::int64_t hi;  // inclusive; INT64_MAX: unbounded above ("+inf", null)
   std::uint64_t hits = 0;
 
   static Bin value(std::string name, std::int64_t v) { return {std::move(name), v, v}; }
   static Bin range(std::string name, std::int64_t lo, std::int64_t hi) {
     return {std::move(name), lo, hi};
   }
+  static Bin at_least(std::string name, std::int64_t lo);  // [lo, +inf)
+  std::string bounds() const;  // "[2, 8]", "[1, +inf)", "[5]"
 };
 // count bins of (nearly) equal width over [lo, hi], named prefix[a:b].
 std::vector<Bin> uniform_bins(const std::string& prefix, std::int64_t lo, std::int64_t hi,
@@ -53,7 +55,8 @@ class CoverageCollector {
  public:
   explicit CoverageCollector(std::string name) : name_(std::move(name)) {}
 
-  // Coverpoints are sampled in the order they are added.
+  // Coverpoints are sampled in the order they are added. Bins must not overlap (a value counts
+  // in one bin at most) nor be empty; std::invalid_argument names the two that do.
   void coverpoint(std::string name, std::vector<Bin> bins, CoverOptions options = {});
   void cross(std::string name, const std::vector<std::string>& coverpoints,
              CoverOptions options = {});
@@ -62,14 +65,22 @@ class CoverageCollector {
   void sample(const std::vector<std::int64_t>& values);
 
   const Coverpoint& point(const std::string& name) const;
+  const std::vector<Coverpoint>& points() const { return points_; }
+  const std::vector<Cross>& crosses() const { return crosses_; }
   const Cross& cross_of(const std::string& name) const;
   std::uint64_t samples() const { return samples_; }
   double coverage() const;  // mean over coverpoints and crosses
   bool goals_met() const;
 
   std::string text() const;
-  std::string json() const;
+  std::string json() const;  // format_version 2 (uvm_lite/README.md)
   void write(const std::string& text_path, const std::string& json_path) const;  // atomically
+
+  // A collector from json() text (its hits included), and the hits of another collector of the
+  // same coverpoints, bins and crosses (e.g. another shard's) added to these; throws
+  // std::invalid_argument naming the first difference.
+  static CoverageCollector from_json(const std::string& text);
+  void merge(const CoverageCollector& other);
 
  private:
   std::string name_;

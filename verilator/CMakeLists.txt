@@ -76,19 +76,25 @@ endfunction()
 # built by build_accel_plugin.sh at build time (the Verilog is generated at build time too), and
 # loaded by the testbench (mppi regress, --controller rtl) with load_accel_model().
 set(MPPI_RTL_DIR "" CACHE PATH "Also build the testbench's model from this directory of Verilog (top mppi_accel)")
-option(MPPI_TRACE_FST "Accelerator plugins trace FST instead of VCD" OFF)
+option(MPPI_FST_PLUGINS "Also build each design's FST-tracing plugin (libmppi_accel_<design>_fst.so)" ON)
+option(MPPI_RTL_COVERAGE "Also build the coverage plugin (Verilator --coverage: line, branch, toggle) of MPPI_COVERAGE_DESIGNS" ON)
+set(MPPI_COVERAGE_DESIGNS "ci" CACHE STRING "Designs whose coverage plugin MPPI_RTL_COVERAGE builds (paper: ci/coverage.sh builds it on demand)")
 set(MPPI_VERILATOR_THREADS 1 CACHE STRING "Verilator --threads of the accelerator plugins")
 set(MPPI_VERILATOR_OPT "-O1" CACHE STRING "C++ optimisation of the Verilated accelerator plugins")
 set(MPPI_ACCEL_PLUGIN_DIR ${CMAKE_BINARY_DIR}/verilator/plugins)
 set(MPPI_ACCEL_PLUGIN_DIR ${MPPI_ACCEL_PLUGIN_DIR} PARENT_SCOPE)
 set(_plugin_args --trace-depth ${MPPI_TRACE_DEPTH} --threads ${MPPI_VERILATOR_THREADS} --opt ${MPPI_VERILATOR_OPT} --quiet)
-if(MPPI_TRACE_FST)
-  list(APPEND _plugin_args --fst)
-endif()
 set(_plugin_deps ${CMAKE_CURRENT_SOURCE_DIR}/build_accel_plugin.sh ${CMAKE_CURRENT_SOURCE_DIR}/accel_plugin.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/accel_model.hpp ${CMAKE_CURRENT_SOURCE_DIR}/model_harness.hpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/accel_model.hpp ${CMAKE_CURRENT_SOURCE_DIR}/model_harness.hpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/trace_view.hpp)
 set(_plugins "")
 set(_designs "")
+# Flavours of one design: "" (VCD traces), "_fst" (FST traces), "_cov" (coverage counters, VCD).
+# The testbench picks the flavour from the trace file's extension and --coverage.
+set(_flavours "")
+if(MPPI_FST_PLUGINS)
+  list(APPEND _flavours _fst)
+endif()
 # external first: with -DMPPI_RTL_DIR, "auto" (regress, --controller rtl) picks the foreign Verilog.
 foreach(tag IN ITEMS external ci paper)
   if(tag STREQUAL "external")
@@ -102,15 +108,27 @@ foreach(tag IN ITEMS external ci paper)
     set(rtl ${MPPI_RTL_ACCEL_DIR}/accel_${tag})
     set(deps ${rtl}/generated.stamp)
   endif()
-  set(so ${MPPI_ACCEL_PLUGIN_DIR}/libmppi_accel_${tag}.so)
-  add_custom_command(
-    OUTPUT ${so}
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build_accel_plugin.sh --rtl ${rtl} --out ${so} --design ${tag}
-            --work ${MPPI_ACCEL_PLUGIN_DIR}/${tag}.work ${_plugin_args}
-    DEPENDS ${deps} ${_plugin_deps}
-    COMMENT "Verilating mppi_accel (${tag}) into ${so}"
-    VERBATIM)
-  list(APPEND _plugins ${so})
+  set(flavours "" ${_flavours})
+  if(MPPI_RTL_COVERAGE AND tag IN_LIST MPPI_COVERAGE_DESIGNS)
+    list(APPEND flavours _cov)
+  endif()
+  foreach(flavour IN LISTS flavours)
+    set(so ${MPPI_ACCEL_PLUGIN_DIR}/libmppi_accel_${tag}${flavour}.so)
+    set(args ${_plugin_args})
+    if(flavour STREQUAL "_fst")
+      list(APPEND args --fst)
+    elseif(flavour STREQUAL "_cov")
+      list(APPEND args --coverage)
+    endif()
+    add_custom_command(
+      OUTPUT ${so}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build_accel_plugin.sh --rtl ${rtl} --out ${so} --design ${tag}
+              --work ${MPPI_ACCEL_PLUGIN_DIR}/${tag}${flavour}.work ${args}
+      DEPENDS ${deps} ${_plugin_deps}
+      COMMENT "Verilating mppi_accel (${tag}${flavour}) into ${so}"
+      VERBATIM)
+    list(APPEND _plugins ${so})
+  endforeach()
   list(APPEND _designs ${tag})
 endforeach()
 add_custom_target(accel_plugins ALL DEPENDS ${_plugins})

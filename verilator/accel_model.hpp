@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "verilator/trace_view.hpp"
 #include "verilator/x_random_args.hpp"
 
 namespace mppi::vl {
@@ -47,6 +48,8 @@ struct AccelInfo {
   long long model_cycles = 0;  // rtl_gen's latency model
   double clock_mhz = kAssumedClockMhz;  // the clock the design was generated for
   bool fst = false;            // traces are FST (else VCD)
+  bool coverage = false;       // built with Verilator --coverage (write_coverage)
+  int trace_depth = 99;        // the deepest trace the build allows (TraceOptions::depth)
   int threads = 1;             // Verilator --threads
   // The lane count for the C simulation's parameters: the design's, or any (4) when unknown,
   // since the kernel's results do not depend on it (hls/update_datapath.hpp).
@@ -65,9 +68,17 @@ class AccelModel {
   // ap_rst held over `cycles` rising edges.
   virtual void reset(unsigned cycles) = 0;
   virtual std::uint64_t cycle() const = 0;
-  // Trace cycles [from, to] into file (vl::ModelHarness::trace_window).
-  virtual void trace_window(const std::string& file, std::uint64_t from, std::uint64_t to) = 0;
+  // Trace cycles [from, to] into file (vl::ModelHarness::trace_window: time in periods of
+  // info().clock_mhz; throws on an unwritable file, an empty window, a depth past the build's or
+  // an extension other than the plugin's format), with options.view written beside it.
+  virtual void trace_window(const std::string& file, std::uint64_t from, std::uint64_t to,
+                            const TraceOptions& options = {}) = 0;
   virtual void close_trace() = 0;
+  // The window opened since the last trace_window(), so the file exists.
+  virtual bool trace_written() const = 0;
+  // Verilator's coverage counters so far into `file` (a coverage build, info().coverage; else
+  // throws std::logic_error).
+  virtual void write_coverage(const std::string& file) = 0;
   // A bare eval of the model with no pin copies: the baseline of the testbench-overhead figure.
   virtual void bare_cycle() = 0;
 };

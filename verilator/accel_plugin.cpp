@@ -3,6 +3,7 @@
 // eval. Compiled once per design by build_accel_plugin.sh; MPPI_ACCEL_INFO names the generator's
 // info struct when there is one.
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -38,13 +39,18 @@ AccelInfo design_info() {
   i.clock_mhz = MPPI_ACCEL_INFO::kClockMhz;
 #endif
   i.fst = MPPI_TRACE_FST != 0;
+  i.coverage = VM_COVERAGE != 0;
+  i.trace_depth = MPPI_TRACE_DEPTH;
   i.threads = MPPI_ACCEL_THREADS;
   return i;
 }
 
 class VerilatedAccel final : public mppi::vl::AccelModel {
  public:
-  explicit VerilatedAccel(const std::vector<std::string>& args) : h_(args), info_(design_info()) { copy_out(); }
+  explicit VerilatedAccel(const std::vector<std::string>& args) : h_(args), info_(design_info()) {
+    h_.set_clock_mhz(info_.clock_mhz);
+    copy_out();
+  }
 
   const AccelInfo& info() const override { return info_; }
   AccelPins& pins() override { return pins_; }
@@ -70,10 +76,19 @@ class VerilatedAccel final : public mppi::vl::AccelModel {
     copy_out();
   }
   std::uint64_t cycle() const override { return h_.cycle(); }
-  void trace_window(const std::string& file, std::uint64_t from, std::uint64_t to) override {
-    h_.trace_window(file, from, to);
+  void trace_window(const std::string& file, std::uint64_t from, std::uint64_t to,
+                    const mppi::vl::TraceOptions& options) override {
+    h_.trace_window(file, from, to, options);
   }
   void close_trace() override { h_.close_trace(); }
+  bool trace_written() const override { return h_.trace_written(); }
+  void write_coverage(const std::string& file) override {
+#if VM_COVERAGE
+    h_.context().coveragep()->write(file.c_str());
+#else
+    throw std::logic_error("design '" + info_.design + "' is not a coverage build (" + file + ")");
+#endif
+  }
   void bare_cycle() override { h_.tick(); }
 
  private:

@@ -4,11 +4,17 @@
 # linked into a shared object. Used by the CMake build (the generated designs, -DMPPI_RTL_DIR)
 # and by ci/mutation.sh (mutants), so every model is built the same way.
 #
-#   build_accel_plugin.sh --rtl DIR --out FILE.so [--design NAME] [--work DIR] [--fst]
+#   build_accel_plugin.sh --rtl DIR --out FILE.so [--design NAME] [--work DIR] [--fst] [--coverage]
 #                         [--threads N] [--trace-depth N] [--opt FLAGS] [--jobs N] [--quiet]
+#
+# --fst: the plugin traces FST (else VCD); --coverage: Verilator --coverage (line with branch
+# points, toggle, user), counters written by AccelModel::write_coverage (mppi regress --coverage);
+# --coverage-max-width N: toggle coverage only of signals up to N bits wide (default 8: control,
+# FSM, addresses and counters; every bit of the pipelined datapaths' words multiplies the
+# generated C++ by ten and its compile time with it).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-rtl="" out="" design="" work="" fst=0 threads=1 depth=99 opt="-O1" jobs=2 quiet=0
+rtl="" out="" design="" work="" fst=0 coverage=0 cov_width=8 threads=1 depth=99 opt="-O1" jobs=2 quiet=0
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --rtl) rtl=$2; shift 2 ;;
@@ -16,6 +22,8 @@ while [[ $# -gt 0 ]]; do
     --design) design=$2; shift 2 ;;
     --work) work=$2; shift 2 ;;
     --fst) fst=1; shift ;;
+    --coverage) coverage=1; shift ;;
+    --coverage-max-width) cov_width=$2; shift 2 ;;
     --threads) threads=$2; shift 2 ;;
     --trace-depth) depth=$2; shift 2 ;;
     --opt) opt=$2; shift 2 ;;
@@ -39,11 +47,13 @@ trace=--trace
 [[ $fst == 1 ]] && trace=--trace-fst
 vthreads=()
 [[ $threads -gt 1 ]] && vthreads=(--threads "$threads")
+vcoverage=()
+[[ $coverage == 1 ]] && vcoverage=(--coverage --coverage-max-width "$cov_width")
 log="$work/build.log"
 # -Wno-fatal: lint is its own test (tests/CMakeLists.txt); a mutant or foreign Verilog that
 # warns must still build. X values random per +verilator+seed+ (x_random_args).
 if ! verilator --cc --build -j "$jobs" --Mdir "$work/obj" --prefix Vmppi_accel --top-module mppi_accel \
-      "$trace" --trace-depth "$depth" --x-assign unique --x-initial unique -Wno-fatal "${vthreads[@]}" \
+      "$trace" --trace-depth "$depth" --x-assign unique --x-initial unique -Wno-fatal "${vthreads[@]}" "${vcoverage[@]}" \
       -CFLAGS "-fPIC $opt" -O3 "${sources[@]}" >"$log" 2>&1; then
   echo "build_accel_plugin.sh: Verilator failed on $rtl (log: $log):" >&2
   grep -m 5 '%Error' "$log" >&2 || tail -n 5 "$log" >&2
@@ -51,7 +61,7 @@ if ! verilator --cc --build -j "$jobs" --Mdir "$work/obj" --prefix Vmppi_accel -
 fi
 
 info=("$rtl"/mppi_accel*_info.h)
-defs=(-DMPPI_TRACE_FST=$fst -DMPPI_TRACE_DEPTH=$depth -DMPPI_ACCEL_THREADS=$threads "-DMPPI_ACCEL_DESIGN=\"$design\"")
+defs=(-DMPPI_TRACE_FST=$fst -DVM_COVERAGE=$coverage -DMPPI_TRACE_DEPTH=$depth -DMPPI_ACCEL_THREADS=$threads "-DMPPI_ACCEL_DESIGN=\"$design\"")
 if [[ ${#info[@]} -eq 1 ]]; then
   struct=$(sed -n 's/^struct \(mppi_accel[A-Za-z0-9_]*_info\).*/\1/p' "${info[0]}" | head -n 1)
   defs+=("-DMPPI_ACCEL_INFO_HEADER=\"${info[0]}\"" "-DMPPI_ACCEL_INFO=$struct")

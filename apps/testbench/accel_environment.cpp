@@ -83,7 +83,7 @@ void AccelEnvironment::submit(const AccelTransaction& t, unsigned gap) {
   items_[t.id] = t;
   items_[t.id].kp = kp_;
   csim_[t.id] = std::move(csim);
-  records_[t.id] = {t.id, t.source, {}, false, golden_applies(e), {}, {}};
+  records_[t.id] = {t.id, t.source, {}, false, golden_applies(e), {}, {}, {}, e.fields()};
   ctrl_.request(t.id, gap);
 }
 
@@ -158,6 +158,7 @@ void AccelEnvironment::done(std::uint64_t id, std::uint64_t cycle) {
   r.completed = true;
   r.coverage = coverage_.values(a, csim_.at(id));
   r.rtl = a.output_value();
+  r.actual = a.fields();
   const long long want = model_.info().cycles;
   if (config_.check_cycles && want > 0 && static_cast<long long>(r.timing.latency()) != want)
     reports_.error("ap_ctrl_hs", "latency " + std::to_string(r.timing.latency()) +

@@ -62,6 +62,8 @@ struct TransactionRecord {
   bool golden_checked = false;         // the golden check applied (golden_applies)
   std::vector<std::int64_t> coverage;  // MppiCoverage::values
   StepOutput rtl;                      // the RTL's outputs in physical units
+  std::vector<uvm::Field> actual;      // the RTL's output words (AccelTransaction::fields)
+  std::vector<uvm::Field> expected;    // the C simulation's, the same fields
 };
 
 class AccelEnvironment : public uvm::Environment {

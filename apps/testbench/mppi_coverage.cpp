@@ -10,7 +10,6 @@ namespace mppi::tb {
 
 namespace {
 
-constexpr int64_t kInf = std::numeric_limits<int64_t>::max();
 // The saturation classes a datapath can hit (kInternal: the ops' own intermediate formats).
 constexpr hls::SignalClass kSatClasses[] = {hls::SignalClass::kState, hls::SignalClass::kControl,
                                             hls::SignalClass::kNoise, hls::SignalClass::kCost,
@@ -40,12 +39,14 @@ MppiCoverage::MppiCoverage(const hls::KernelParams& kp) : kp_(kp) {
                                   uvm::Bin::range("over_50pct", K / 2 + 1, K)});
   for (hls::SignalClass s : kSatClasses)
     c.coverpoint(std::string("saturation_") + hls::to_string(s),
-                 {uvm::Bin::value("none", 0), uvm::Bin::range("some", 1, kInf)}, {.at_least = 1, .goal = 50.0});
+                 {uvm::Bin::value("none", 0), uvm::Bin::at_least("some", 1)}, {.at_least = 1, .goal = 50.0});
   // Weight concentration: the normaliser sum_k exp(-(J_k - Jmin)/lambda), in [1, K], is the
   // number of trajectories that effectively carry the update.
-  c.coverpoint("weight_concentration", {uvm::Bin::value("one", 1), uvm::Bin::range("few", 2, std::max<int64_t>(2, K / 64)),
-                                        uvm::Bin::range("some", K / 64 + 1, K / 8), uvm::Bin::range("many", K / 8 + 1, K / 2),
-                                        uvm::Bin::range("flat", K / 2 + 1, K)});
+  // Bounds kept increasing for any K (at K = 64: few [2], some [3, 8], many [9, 32], flat [33, 64]).
+  const int64_t few = std::max<int64_t>(2, K / 64), some = std::max(few + 1, K / 8), many = std::max(some + 1, K / 2);
+  c.coverpoint("weight_concentration", {uvm::Bin::value("one", 1), uvm::Bin::range("few", 2, few),
+                                        uvm::Bin::range("some", few + 1, some), uvm::Bin::range("many", some + 1, many),
+                                        uvm::Bin::range("flat", many + 1, std::max(K, many + 1))});
   c.coverpoint("best_lane", uvm::uniform_bins("lane", 0, kp.P - 1, static_cast<unsigned>(kp.P)));
   c.cross("u0_steer_x_accel", {"u0_steer", "u0_accel"}, {.at_least = 1, .goal = 50.0});
   c.cross("best_lane_x_concentration", {"best_lane", "weight_concentration"}, {.at_least = 1, .goal = 50.0});

@@ -2,9 +2,12 @@
 // (regression_pool.cpp), aggregation and the report files (regression_report.cpp).
 #include "apps/testbench/regression.hpp"
 
+#include <fnmatch.h>
+
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -12,6 +15,8 @@
 #include "apps/csim/csim_controller.hpp"
 #include "apps/testbench/random_transactions.hpp"
 #include "apps/testbench/regression_parts.hpp"
+#include "common/did_you_mean.hpp"
+#include "uvm_lite/csv.hpp"
 
 namespace mppi::tb {
 
@@ -23,20 +28,44 @@ std::string stem_of(const std::string& path) { return fs::path(path).stem().stri
 
 std::string sizes(int K, int N) { return "K=" + std::to_string(K) + " N=" + std::to_string(N); }
 
-// The recorded tests selected, then the generated ones: every one loaded (and so checked).
+std::vector<std::string> split(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream ss(list);
+  for (std::string name; std::getline(ss, name, ',');)
+    if (!name.empty()) out.push_back(name);
+  return out;
+}
+
+bool is_glob(const std::string& s) { return s.find_first_of("*?[") != std::string::npos; }
+
+// "random_s42" -> 42.
+std::optional<std::uint64_t> random_seed_of(const std::string& name) {
+  if (!name.starts_with("random_s") || name.size() == 8) return std::nullopt;
+  const std::string digits = name.substr(8);
+  if (!std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; })) return std::nullopt;
+  return std::stoull(digits);
+}
+
+// The recorded tests selected, then the generated ones (named random_s<seed> in --tests, or
+// --random N of them): every one loaded (and so checked).
 std::vector<TestInput> load_inputs(const RegressionOptions& o) {
+  std::vector<std::string> recorded;
+  std::vector<std::uint64_t> seeds;
+  for (const std::string& name : split(o.tests))
+    if (const auto seed = random_seed_of(name)) seeds.push_back(*seed);
+    else recorded.push_back(name);
+  for (int j = 0; j < o.random_tests; ++j) seeds.push_back(o.random_seed + static_cast<std::uint64_t>(j));
   std::vector<TestInput> all;
-  if (o.tests != "none")
-    for (const std::string& path : select_tests(o.vectors, o.tests))
+  std::string list;
+  for (const auto& r : recorded) list += (list.empty() ? "" : ",") + r;
+  if (o.tests != "none" && !(list.empty() && !seeds.empty()))
+    for (const std::string& path : select_tests(o.vectors, list.empty() ? "all" : list))
       all.push_back({stem_of(path), vectors::load_transactions(path), {}});
-  if (o.random_tests > 0) {
-    // At the recorded vectors' parameters (the design's), or the profile the design was made for.
-    const Params rp = all.empty() ? o.random_params : all.front().file.params;
-    for (int j = 0; j < o.random_tests; ++j) {
-      const std::uint64_t seed = o.random_seed + static_cast<std::uint64_t>(j);
-      RandomTransactions r = random_transactions(rp, 20, seed);
-      all.push_back({"random_s" + std::to_string(seed), std::move(r.file), std::move(r.in_domain)});
-    }
+  // At the recorded vectors' parameters (the design's), or the profile the design was made for.
+  const Params rp = all.empty() ? o.random_params : all.front().file.params;
+  for (const std::uint64_t seed : seeds) {
+    RandomTransactions r = random_transactions(rp, 20, seed);
+    all.push_back({"random_s" + std::to_string(seed), std::move(r.file), std::move(r.in_domain)});
   }
   if (all.empty()) throw std::runtime_error("--tests none and no --random tests: nothing to run");
   return all;
@@ -63,6 +92,12 @@ std::string design_for(int K, int N) {
 }
 
 std::vector<std::string> select_tests(const std::string& dir, const std::string& tests) {
+  std::error_code ec;
+  if (fs::is_regular_file(dir, ec)) {  // one file: the selection is that file
+    if (tests.empty() || tests == "all" || tests == stem_of(dir) || tests == "1") return {dir};
+    throw std::runtime_error("--tests " + tests + ": --vectors names one file, " + dir);
+  }
+  if (!fs::is_directory(dir, ec)) throw std::runtime_error(dir + ": no such file or directory of transaction files");
   std::vector<std::string> all = vectors::list_transaction_files(dir);
   if (all.empty()) throw std::runtime_error(dir + ": no transaction files");
   if (tests.empty() || tests == "all") return all;
@@ -72,21 +107,58 @@ std::vector<std::string> select_tests(const std::string& dir, const std::string&
     all.resize(std::min(n, all.size()));
     return all;
   }
-  std::vector<std::string> out;
-  std::stringstream ss(tests);
-  std::string name;
-  while (std::getline(ss, name, ',')) {
-    if (name.empty()) continue;
+  std::vector<std::string> out, stems;
+  for (const auto& p : all) stems.push_back(stem_of(p));
+  for (const std::string& name : split(tests)) {
     bool found = false;
-    for (const auto& p : all)
-      if (stem_of(p) == name || fs::path(p).filename() == name || stem_of(p).starts_with(name + "_")) {
+    for (const auto& p : all) {
+      const std::string stem = stem_of(p);
+      const bool match = is_glob(name) ? fnmatch(name.c_str(), stem.c_str(), 0) == 0
+                                       : stem == name || fs::path(p).filename() == name || stem.starts_with(name + "_");
+      if (match) {
         if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
         found = true;
       }
-    if (!found) throw std::runtime_error("--tests: no transaction file '" + name + "' in " + dir);
+    }
+    if (!found)
+      throw std::invalid_argument("--tests: no transaction file '" + name + "' in " + dir + did_you_mean(name, stems));
   }
   std::sort(out.begin(), out.end());
   return out;
+}
+
+std::string failed_tests(const std::string& csv_path) {
+  std::ifstream in(csv_path);
+  if (!in) throw std::runtime_error(csv_path + ": no report of a previous run to take the failed tests from");
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto rows = uvm::parse_csv(text.str());
+  if (rows.empty() || rows[0].size() < 4 || rows[0][0] != "format_version" || rows[0][1] != "test")
+    throw std::runtime_error(csv_path + ": not a transactions.csv of format 2");
+  const auto status = std::find(rows[0].begin(), rows[0].end(), "status") - rows[0].begin();
+  std::string list;
+  for (std::size_t i = 1; i < rows.size(); ++i)
+    if (rows[i].size() == rows[0].size() && rows[i][static_cast<std::size_t>(status)] != "pass" &&
+        (list.empty() || ("," + list + ",").find("," + rows[i][1] + ",") == std::string::npos))
+      list += (list.empty() ? "" : ",") + rows[i][1];
+  return list;
+}
+
+std::string design_flavour(const std::string& design, const std::string& ext, bool coverage) {
+  if (design.find('/') != std::string::npos || design.ends_with(".so")) return design;  // a file: as it is
+  const std::vector<std::string> built = vl::built_accel_designs();
+  if (std::find(built.begin(), built.end(), design) == built.end()) {
+    std::string names;
+    for (const auto& b : built) names += (names.empty() ? "" : ", ") + b;
+    throw std::invalid_argument("unknown design '" + design + "' (built: " + names + ", or a plugin .so file)" +
+                                did_you_mean(design, built));
+  }
+  if (coverage && ext == ".fst") throw std::invalid_argument("--coverage plugins trace VCD only; name the trace .vcd");
+  const std::string flavour = coverage ? design + "_cov" : ext == ".fst" ? design + "_fst" : design;
+  if (!fs::exists(vl::accel_plugin_path(flavour)))
+    throw std::runtime_error(vl::accel_plugin_path(flavour) + " is not built (" +
+                             (coverage ? "configure with -DMPPI_RTL_COVERAGE=ON" : "configure with -DMPPI_FST_PLUGINS=ON") + ")");
+  return flavour;
 }
 
 std::vector<TestInput> select_inputs(const RegressionOptions& o) {
@@ -108,17 +180,64 @@ std::vector<TestInput> select_inputs(const RegressionOptions& o) {
 
 vl::AccelInfo resolve_design(const RegressionOptions& o, const Params& params, std::string& design) {
   design = o.design == "auto" ? design_for(params.K, params.N) : o.design;
+  const std::string ext = !o.trace.empty() ? fs::path(o.trace).extension().string()
+                          : o.trace_on_fail ? "." + o.fail_trace_format : "";
+  design = design_flavour(design, ext, o.coverage);
   const vl::AccelInfo info = vl::load_accel_model(vl::accel_plugin_path(design))->info();
+  if (o.coverage && !info.coverage)
+    throw std::invalid_argument("--coverage: " + design + " is not a coverage build (build_accel_plugin.sh --coverage)");
+  if (!ext.empty() && (ext == ".fst") != info.fst)
+    throw std::invalid_argument(design + " writes " + (info.fst ? "FST" : "VCD") + " traces; name the trace " +
+                                (info.fst ? ".fst" : ".vcd"));
   if (info.K && (info.K != params.K || info.N != params.N))
     throw std::runtime_error("design '" + info.design + "' is built for " + sizes(info.K, info.N) + ", the vectors in " +
                              o.vectors + " have " + sizes(params.K, params.N));
   return info;
 }
 
-RegressionSummary run_regression(const RegressionOptions& o, std::ostream& out) {
+void check_trace_options(const RegressionOptions& o) {
+  if (o.fail_trace_format != "vcd" && o.fail_trace_format != "fst")
+    throw std::invalid_argument("--fail-trace-format " + o.fail_trace_format + ": vcd or fst");
+  if (o.trace_depth < 0) throw std::invalid_argument("--trace-depth must be at least 1 (0: all levels)");
+  if (o.trace.empty()) return;
+  const std::string ext = fs::path(o.trace).extension().string();
+  if (ext != ".vcd" && ext != ".fst")
+    throw std::invalid_argument("--trace " + o.trace + ": unknown trace format '" + ext + "' (name it .vcd or .fst)");
+  if (o.trace_from > o.trace_to)
+    throw std::invalid_argument("--trace-from " + std::to_string(o.trace_from) + " is after --trace-to " +
+                                std::to_string(o.trace_to) + ": the window is empty");
+  const bool existed = fs::exists(o.trace);
+  {
+    std::ofstream probe(o.trace, std::ios::app);
+    if (!probe) throw std::runtime_error("--trace " + o.trace + ": cannot write the file (does its directory exist?)");
+  }
+  if (!existed) fs::remove(o.trace);
+}
+
+RegressionSummary run_regression(const RegressionOptions& o_in, std::ostream& out) {
   const auto t0 = std::chrono::steady_clock::now();
+  RegressionOptions o = o_in;
+  if (o.rerun_failed) {
+    o.tests = failed_tests((fs::path(o.out) / "transactions.csv").string());
+    o.random_tests = 0;
+    if (o.tests.empty()) {
+      out << "regress: no test failed in " << (fs::path(o.out) / "transactions.csv").string() << "; nothing to rerun\n";
+      RegressionSummary s;
+      s.pass = true;
+      return s;
+    }
+    out << "regress: rerunning the failed tests of the last run: " << o.tests << "\n";
+  }
+  check_trace_options(o);
   // Every test loaded (and so checked) before any simulation or report: bad input fails here.
   const std::vector<TestInput> tests = select_inputs(o);
+  if (o.list) {
+    for (const TestInput& t : tests) out << t.name << "\n";
+    RegressionSummary s;
+    s.files = tests.size();
+    s.pass = true;
+    return s;
+  }
   const Params& params = tests.front().file.params;
   std::string design;
   const vl::AccelInfo info = resolve_design(o, params, design);
@@ -126,9 +245,18 @@ RegressionSummary run_regression(const RegressionOptions& o, std::ostream& out) 
   const std::vector<FileResult> results = run_pool(o, design, info, tests, out);
   Aggregate a(kernel_params(params, info.lanes()));
   aggregate(results, a);
-  write_reports(o, info, results, a);
+  if (o.coverage) {
+    std::vector<std::string> files;
+    for (const auto& r : results)
+      if (!r.coverage_file.empty()) files.push_back(r.coverage_file);
+    merge_coverage_files(files, (fs::path(o.out) / "coverage_rtl.dat").string());
+    for (const auto& f : files) fs::remove(f);
+  }
   a.summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  write_reports(o, info, results, a);
   print_summary(o, info, a, out);
+  for (const auto& r : results)
+    if (!r.trace_error.empty()) throw std::runtime_error(r.trace_error);
   return a.summary;
 }
 

@@ -19,8 +19,9 @@ namespace mppi::tb {
 struct RegressionOptions {
   std::string design = "auto";   // a built design (vl::accel_plugin_path), a plugin file, or auto:
                                  // the built design with the vectors' K and N
-  std::string vectors;           // directory of transaction files
-  std::string tests = "all";     // "all", "none", a count (the first N files) or names, comma-separated
+  std::string vectors;           // a directory of transaction files, or one file
+  std::string tests = "all";     // "all", "none", a count (the first N files), or names and globs
+                                 // (track1_*, track2), comma-separated; random_s<seed> names a generated test
   int random_tests = 0;          // also this many generated tests of 20 (random_transactions.hpp)
   std::uint64_t random_seed = 1; // the first generated test's seed (then +1 each)
   Params random_params;          // their parameters when no recorded test is selected
@@ -32,14 +33,21 @@ struct RegressionOptions {
   std::optional<std::uint64_t> x_seed;  // random X initial values with this seed
   std::string out = "regress";   // report directory
   std::string junit;             // also write the JUnit XML here
-  bool trace_on_fail = false;    // rerun a failing file tracing its first failing transaction
-  std::string trace;             // trace the first selected file ...
+  bool trace_on_fail = false;    // rerun a failing file tracing its first failing transaction ...
+  std::string fail_trace_format = "vcd";  // ... into <out>/<test>_fail.vcd or .fst
+  std::string trace;             // trace the first selected file (.vcd or .fst: the format) ...
   std::uint64_t trace_from = 0, trace_to = std::numeric_limits<std::uint64_t>::max();  // ... over these cycles
+  int trace_depth = 0;           // hierarchy levels traced, 0: all
+  bool coverage = false;         // RTL code coverage (the design's _cov plugin): <out>/coverage_rtl.dat
+  bool list = false;             // print the selected tests and stop
+  bool rerun_failed = false;     // select the tests that failed in <out>/transactions.csv
+  bool stop_on_first_failure = false;  // no new test starts after a failure; the rest are skipped
   bool quiet = false;            // no per-file progress lines
 };
 
 struct RegressionSummary {
   std::size_t files = 0, transactions = 0, passed = 0, failed = 0;
+  std::size_t skipped_files = 0;  // not run after a failure (stop_on_first_failure)
   std::uint64_t cycles = 0;       // simulated, all files
   double sim_seconds = 0;         // wall time in the run phases (testbench included), summed over workers
   double csim_seconds = 0;        // wall time of the expected outputs (C simulation)
@@ -54,7 +62,15 @@ RegressionSummary run_regression(const RegressionOptions& o, std::ostream& out);
 // The built design (vl::built_accel_designs) for these sizes; throws when there is none.
 std::string design_for(int K, int N);
 
-// The files of `dir` selected by `tests`; throws naming an unknown test.
-std::vector<std::string> select_tests(const std::string& dir, const std::string& tests);
+// The files of `vectors` (a directory, or one file) selected by `tests` (names, globs, a count);
+// throws naming an unknown test. Names of generated tests (random_s<seed>) are left to the caller.
+std::vector<std::string> select_tests(const std::string& vectors, const std::string& tests);
+
+// The tests that failed in a regression's transactions.csv (format 2), comma-separated.
+std::string failed_tests(const std::string& transactions_csv);
+
+// The plugin of `design` (a built name or a .so) for a trace format (".vcd", ".fst", "" for
+// none) and coverage: built names get their flavour (libmppi_accel_<d>_fst.so, _cov.so).
+std::string design_flavour(const std::string& design, const std::string& trace_extension, bool coverage);
 
 }  // namespace mppi::tb

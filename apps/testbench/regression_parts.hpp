@@ -38,9 +38,13 @@ struct FileResult {
   std::size_t errors = 0;
   std::uint64_t cycles = 0;
   double csim_seconds = 0, sim_seconds = 0, wall_seconds = 0;
-  std::string trace;  // the failure trace written, if any
+  std::vector<double> done_wall;  // per record: wall seconds from the run phase's start to its ap_done
+  std::string trace;  // the failure trace written, if any (its view: vl::gtkw_path)
   std::uint64_t trace_from = 0, trace_to = 0;
+  std::string trace_error;    // a --trace that wrote nothing (the window past the end)
+  std::string coverage_file;  // this test's Verilator coverage counters (--coverage)
   std::string design;
+  bool skipped = false;       // not run (stop_on_first_failure)
 };
 
 // A transaction failed: not completed, or an error names it.
@@ -51,8 +55,11 @@ std::string first_error(const FileResult& f, std::optional<std::uint64_t> txn);
 // --- selection (regression.cpp) ---
 // The tests of this shard, loaded and checked to share K and N; throws on bad input.
 std::vector<TestInput> select_inputs(const RegressionOptions& o);
-// The design for the tests (o.design, or auto), checked against their K and N.
+// The design for the tests (o.design, or auto, in the flavour the trace and coverage options
+// need), checked against their K and N.
 vl::AccelInfo resolve_design(const RegressionOptions& o, const Params& params, std::string& design);
+// Trace options checked before anything runs: the extensions, the window, a writable file.
+void check_trace_options(const RegressionOptions& o);
 
 // --- the worker pool (regression_pool.cpp) ---
 // Every test through its own fresh model, o.jobs at a time, progress lines on `out`; a failing
@@ -72,9 +79,14 @@ struct Aggregate {
   explicit Aggregate(const hls::KernelParams& kp) : coverage(kp) {}
 };
 void aggregate(const std::vector<FileResult>& results, Aggregate& a);
+// The tests' coverage counters summed into one Verilator coverage file (same points add up).
+void merge_coverage_files(const std::vector<std::string>& files, const std::string& out);
 // Every report file, through the one writer of each kind; the final lines on `out`.
 void write_reports(const RegressionOptions& o, const vl::AccelInfo& info, const std::vector<FileResult>& results,
                    const Aggregate& a);
+// index.html: the same results as one static page (regression_html.cpp).
+void write_index_html(const RegressionOptions& o, const vl::AccelInfo& info, const std::vector<FileResult>& results,
+                      const Aggregate& a);
 void print_summary(const RegressionOptions& o, const vl::AccelInfo& info, const Aggregate& a, std::ostream& out);
 
 }  // namespace mppi::tb

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <mutex>
 #include <ostream>
 #include <thread>
@@ -36,10 +37,11 @@ class FileTest final : public uvm::Test {
     std::vector<std::string> args;
     if (o_.x_seed) args = vl::x_random_args(*o_.x_seed);
     model_ = vl::load_accel_model(vl::accel_plugin_path(design_), args);
-    if (trace_) model_->trace_window(trace_->file, trace_->from, trace_->to);
+    if (trace_) model_->trace_window(trace_->file, trace_->from, trace_->to, {o_.trace_depth, vl::mppi_accel_view()});
     clock_ = std::make_unique<AccelClock>(*model_);
     const hls::KernelParams kp = kernel_params(input_.file.params, model_->info().lanes());
     env_ = std::make_unique<AccelEnvironment>(*model_, *clock_, reports(), kp, AccelEnvironment::Config{o_.watchdog, true});
+    env_->on_record = [this](const TransactionRecord& r) { done_wall[r.id] = seconds_since(run_start_); };
     const auto t0 = Clock::now();
     const auto& txns = input_.file.transactions;
     const std::size_t n = o_.transactions > 0 ? std::min<std::size_t>(o_.transactions, txns.size()) : txns.size();
@@ -61,6 +63,8 @@ class FileTest final : public uvm::Test {
     if (model_) {
       cycles = model_->cycle();
       model_->close_trace();
+      trace_written = model_->trace_written();
+      if (!coverage_file.empty()) model_->write_coverage(coverage_file);
     }
   }
   const AccelEnvironment* environment() const { return env_.get(); }
@@ -68,6 +72,9 @@ class FileTest final : public uvm::Test {
 
   double csim_seconds = 0, sim_seconds = 0;
   std::uint64_t cycles = 0;
+  bool trace_written = false;
+  std::string coverage_file;            // write the coverage counters here at the end
+  std::map<std::uint64_t, double> done_wall;  // per transaction: its ap_done, seconds into the run
 
  private:
   const RegressionOptions& o_;
@@ -81,13 +88,21 @@ class FileTest final : public uvm::Test {
 };
 
 FileResult run_file(const RegressionOptions& o, const std::string& design, const TestInput& input,
-                    std::optional<TraceWindow> trace) {
+                    std::optional<TraceWindow> trace, bool coverage = false) {
   const auto t0 = Clock::now();
   FileResult r;
   r.name = input.name;
   uvm::ReportServer reports(nullptr);  // messages go to the reports, not interleaved on stderr
-  FileTest test(reports, o, design, input, std::move(trace));
+  FileTest test(reports, o, design, input, trace);
+  if (coverage) {
+    fs::create_directories(o.out);
+    test.coverage_file = r.coverage_file = (fs::path(o.out) / (".coverage_" + input.name + ".dat")).string();
+  }
   test.run();
+  if (trace && !test.trace_written)
+    r.trace_error = "--trace " + trace->file + ": nothing written, the window " + std::to_string(trace->from) + ".." +
+                    std::to_string(trace->to) + " is past the end of " + input.name + " (cycles 0.." +
+                    std::to_string(test.cycles) + ")";
   r.errors = reports.count(uvm::Severity::error) + reports.count(uvm::Severity::fatal);
   r.messages = reports.messages();
   r.cycles = test.cycles;
@@ -95,7 +110,11 @@ FileResult run_file(const RegressionOptions& o, const std::string& design, const
   r.sim_seconds = test.sim_seconds;
   if (test.model()) r.design = test.model()->info().design;
   if (const AccelEnvironment* env = test.environment())
-    for (const auto& [id, rec] : env->records()) r.records.push_back(rec);
+    for (const auto& [id, rec] : env->records()) {
+      r.records.push_back(rec);
+      const auto w = test.done_wall.find(id);
+      r.done_wall.push_back(w == test.done_wall.end() ? test.sim_seconds : w->second);
+    }
   r.wall_seconds = seconds_since(t0);
   return r;
 }
@@ -136,7 +155,8 @@ void print_progress(std::ostream& out, std::size_t done, std::size_t total, cons
   out << line;
   if (r.errors) out << "          first error: " << first_error(r, std::nullopt) << "\n";
   if (!r.trace.empty())
-    out << "          trace: " << r.trace << " (cycles " << r.trace_from << ".." << r.trace_to << ")\n";
+    out << "          trace: " << r.trace << " (cycles " << r.trace_from << ".." << r.trace_to << "), view "
+        << vl::gtkw_path(r.trace) << "\n";
   out << std::flush;
 }
 
@@ -159,14 +179,20 @@ std::vector<FileResult> run_pool(const RegressionOptions& o, const std::string& 
                                  const std::vector<TestInput>& tests, std::ostream& out) {
   const auto t0 = Clock::now();
   std::vector<FileResult> results(tests.size());
+  for (std::size_t i = 0; i < tests.size(); ++i) {
+    results[i].name = tests[i].name;
+    results[i].skipped = true;  // until a worker runs it
+  }
   std::atomic<std::size_t> next{0}, finished{0};
+  std::atomic<bool> stop{false};
   std::mutex print;
   auto worker = [&] {
     if (o.jobs > 1) omp_set_num_threads(1);  // the workers are the parallelism
-    for (std::size_t i; (i = next++) < tests.size();) {
+    for (std::size_t i; !stop && (i = next++) < tests.size();) {
       std::optional<TraceWindow> trace;
       if (!o.trace.empty() && i == 0) trace = TraceWindow{o.trace, o.trace_from, o.trace_to};
-      FileResult r = run_file(o, design, tests[i], trace);
+      FileResult r = run_file(o, design, tests[i], trace, o.coverage);
+      if (r.errors && o.stop_on_first_failure) stop = true;
       if (r.errors && o.trace_on_fail) rerun_with_trace(o, design, info, tests[i], r);
       const std::size_t done = ++finished;
       if (!o.quiet) {

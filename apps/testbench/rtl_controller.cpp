@@ -8,7 +8,7 @@
 namespace mppi::tb {
 
 RtlController::RtlController(const Params& p, const std::string& design) {
-  model_ = vl::load_accel_model(vl::accel_plugin_path(design == "auto" ? design_for(p.K, p.N) : design));
+  model_ = vl::load_accel_model(vl::accel_plugin_path(design_flavour(design == "auto" ? design_for(p.K, p.N) : design, "", false)));
   clock_ = std::make_unique<AccelClock>(*model_);
   reports_ = std::make_unique<uvm::ReportServer>(nullptr);
   kp_ = kernel_params(p, model_->info().lanes());
