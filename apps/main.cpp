@@ -55,7 +55,7 @@ std::string suggestion(const CLI::App& app, int argc, char** argv) {
 int main(int argc, char** argv) {
   CLI::App app{"mppi-rtl: MPPI golden model, fixed-point kernel, RTL generation and regression"};
   app.require_subcommand(1);
-  app.footer("Exit status: 0 pass, 1 a check failed or the run could not complete, 2 usage error.");
+  app.footer("Exit status: 0 pass, 1 a check failed or the run could not complete, 2 usage error.\n");
   mppi::cli::register_track_gen(app);
   mppi::cli::register_closed_loop(app);
   mppi::cli::register_experiment(app);

@@ -143,6 +143,7 @@ if(verilator_FOUND)
                    ${CMAKE_CURRENT_BINARY_DIR}/reports_check)
   add_test(NAME Reports.CliErrorsAndSelection
            COMMAND ${_reports}/cli_check.sh $<TARGET_FILE:mppi> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_check)
+  add_test(NAME Reports.Hygiene COMMAND ${_reports}/hygiene_check.sh $<TARGET_FILE:mppi> ${PROJECT_SOURCE_DIR})
   find_program(MPPI_CHROMIUM NAMES chromium chromium-browser)
   if(MPPI_CHROMIUM)
     add_test(NAME Reports.IndexHtmlRenders

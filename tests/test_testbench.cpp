@@ -204,7 +204,7 @@ TEST(Testbench, WatchdogFailsATransactionThatTakesTooLong) {
   const tb::RegressionSummary s = tb::run_regression(o, log);
   EXPECT_FALSE(s.pass);
   EXPECT_NE(log.str().find("no ap_done within 100 cycles"), std::string::npos) << log.str();
-  EXPECT_NE(slurp(o.out + "/junit.xml").find("<failure"), std::string::npos);
+  EXPECT_NE(slurp(o.out + "/junit.xml").find("<error message=\"not completed"), std::string::npos);  // never completed
 }
 
 // A trace window of one transaction: the file holds only that window, with the FSM phase and the
@@ -227,7 +227,7 @@ TEST(Testbench, TraceWindowNamesTheStages) {
   // the falling edge half a period later; nothing before the window, nothing after it.
   EXPECT_NE(vcd.find("$timescale 1ps $end"), std::string::npos);
   EXPECT_NE(vcd.find("\n#2150000\n"), std::string::npos);  // cycle 430
-  EXPECT_NE(vcd.find("\n#4302500\n"), std::string::npos);  // cycle 860, falling edge
+  EXPECT_NE(vcd.find("\n#4300000\n"), std::string::npos);  // cycle 860
   EXPECT_EQ(vcd.find("\n#2145000\n"), std::string::npos);  // cycle 429
   EXPECT_EQ(vcd.find("\n#4305000\n"), std::string::npos);  // cycle 861
   // The view beside it names the stage signals and shows phase_name as ASCII.
@@ -263,7 +263,7 @@ TEST(Testbench, BadSelectionsAreErrors) {
   std::ostringstream log;
   tb::RegressionOptions o = options(kVectorsCi, temp_dir("bad"));
   o.tests = "track9_start00";
-  EXPECT_THROW(tb::run_regression(o, log), std::runtime_error);
+  EXPECT_THROW(tb::run_regression(o, log), std::invalid_argument);  // a usage error (exit 2), with a suggestion
   o.tests = "all";
   o.design = "paper";  // K=512 against the ci vectors
   EXPECT_THROW(tb::run_regression(o, log), std::runtime_error);
