@@ -193,8 +193,10 @@ TEST(BadTransactions, VersionAndHeader) {
     return join_lines(l);
   };
   const std::string p = temp_path("v.txt");
-  expect_error(transactions_error("v.txt", with(1, "mppi-vectors 2")), p + ":1: ", "unsupported format version '2'",
-               "version 2");
+  expect_error(transactions_error("v.txt", with(1, "mppi-vectors 3")), p + ":1: ", "unsupported format version '3'",
+               "version 3");
+  expect_error(transactions_error("v.txt", with(1, "mppi-vectors 1")), p + ":3: ", "missing parameter 'K' before this line",
+               "version 1 header on version 2 parameters");
   expect_error(transactions_error("v.txt", with(1, "mppi-vectors")), p + ":1: ", "unsupported format version",
                "no version");
   expect_error(transactions_error("v.txt", with(1, "mppi-vectors 1 1")), p + ":1: ", "unsupported format version",
@@ -206,8 +208,64 @@ TEST(BadTransactions, VersionAndHeader) {
                "unknown profile");
 }
 
-TEST(BadTransactions, ParameterBlock) {
+// The same file in format version 1: "param key=value" lines in the fixed order.
+std::string as_version1(const std::string& v2) {
+  auto lines = split_lines(v2);
+  EXPECT_EQ(lines[0], "mppi-vectors 2");
+  lines[0] = "mppi-vectors 1";
+  for (std::size_t i = 2; i < lines.size() && lines[i].rfind("test ", 0) != 0; ++i) lines[i] = "param " + lines[i];
+  return join_lines(lines);
+}
+
+TEST(BadTransactions, ParameterBlockVersion2) {
   const auto lines = split_lines(valid_transactions(1));
+  const int first = 3, test_line = line_of(lines, "test");  // line 3 is K, 4 is N
+  ASSERT_EQ(lines[2].rfind("K=", 0), 0u);
+  const std::string p = temp_path("p2.txt");
+  auto replaced = [&](int line, const std::string& text) {
+    auto l = lines;
+    l[static_cast<std::size_t>(line - 1)] = text;
+    return join_lines(l);
+  };
+  auto at = [&](int line) { return p + ":" + std::to_string(line) + ": "; };
+  expect_error(transactions_error("p2.txt", replaced(first, "bogus=1")), at(first), "unknown parameter 'bogus'", "unknown");
+  expect_error(transactions_error("p2.txt", replaced(first, "K")), at(first), "expected a key=value parameter line",
+               "no value");
+  expect_error(transactions_error("p2.txt", replaced(first, "=5")), at(first), "expected a key=value parameter line",
+               "no key");
+  expect_error(transactions_error("p2.txt", replaced(first, "K=1 N=2")), at(first), "one key=value word", "two words");
+  expect_error(transactions_error("p2.txt", replaced(first, "param K=64")), at(first), "'param' lines are format version 1",
+               "version 1 line");
+  expect_error(transactions_error("p2.txt", replaced(first, "K=4294967360")), at(first),
+               "parameter 'K': 4294967360 is out of range", "K wraps");
+  expect_error(transactions_error("p2.txt", replaced(first + 1, "K=64")), at(first + 1),
+               "parameter 'K' repeated (first on line 3)", "K twice");
+  // Left out: the profile's value (here the file's own, ci); swapped: the same parameters.
+  {
+    auto l = lines;
+    l.erase(l.begin() + first);  // N
+    std::swap(l[static_cast<std::size_t>(first)], l[static_cast<std::size_t>(first + 1)]);
+    const std::string path = temp_path("p2ok.txt");
+    write_raw(path, join_lines(l));
+    const vectors::TransactionFile a = vectors::load_transactions(path);
+    write_raw(path, join_lines(lines));
+    EXPECT_EQ(to_assignments(a.params), to_assignments(vectors::load_transactions(path).params));
+  }
+  auto value_case = [&](const std::string& key, const std::string& value, const std::string& reason) {
+    int line = 0;
+    for (std::size_t i = 0; i < lines.size(); ++i)
+      if (lines[i].rfind(key + "=", 0) == 0) line = static_cast<int>(i) + 1;
+    ASSERT_GT(line, 0) << key;
+    expect_error(transactions_error("p2.txt", replaced(line, key + "=" + value)), at(test_line), reason, key + "=" + value);
+  };
+  value_case("K", "0", "parameter 'K'");
+  value_case("N", "2000", "parameter 'N'");
+  value_case("lambda", "-1", "parameter 'lambda': must be positive");
+  value_case("sigma_var", "-0.1,2", "parameter 'sigma_var'");
+}
+
+TEST(BadTransactions, ParameterBlockVersion1) {
+  const auto lines = split_lines(as_version1(valid_transactions(1)));
   const int first = line_of(lines, "param"), test_line = line_of(lines, "test");
   const std::string p = temp_path("p.txt");
   auto replaced = [&](int line, const std::string& text) {

@@ -77,8 +77,16 @@ std::string replace_line(const std::string& text, const std::string& key, const 
   return text.substr(0, at + 1) + with + text.substr(end);
 }
 
+// The parameter line "key=..." replaced by `with`.
+std::string replace_key(const std::string& text, const std::string& key, const std::string& with) {
+  const auto at = text.find("\n" + key + "=");
+  const auto end = text.find('\n', at + 1);
+  return text.substr(0, at + 1) + with + text.substr(end);
+}
+
 int line_of(const std::string& text, const std::string& key) {
-  const auto at = text.find("\n" + key + " ");
+  auto at = text.find("\n" + key + " ");
+  if (at == std::string::npos) at = text.find("\n" + key + "=");
   return 2 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
 }
 
@@ -129,7 +137,7 @@ TEST(Vectors, MalformedFilesNameFileLineAndReason) {
   };
 
   const std::vector<Case> cases = {
-      {"version.txt", replace_line("x\n" + good.substr(good.find('\n') + 1), "x", "mppi-vectors 2"), "", "version"},
+      {"version.txt", replace_line("x\n" + good.substr(good.find('\n') + 1), "x", "mppi-vectors 3"), "", "version"},
       {"notours.txt", "hello world\n", "", "not an mppi-vectors file"},
       {"nan.txt", replace_line(good, "out_jmin", "out_jmin nan"), "out_jmin", "non-finite"},
       {"inf.txt", replace_line(good, "out_wsum", "out_wsum -inf"), "out_wsum", "non-finite"},
@@ -137,8 +145,8 @@ TEST(Vectors, MalformedFilesNameFileLineAndReason) {
       {"text.txt", replace_line(good, "out_jmin", "out_jmin twelve"), "out_jmin", "not a number"},
       {"count.txt", replace_line(good, "x0", "x0 1 2 3"), "x0", "has 3 values, expected 4"},
       {"order.txt", replace_line(good, "seed", "step 0"), "step", "expected 'seed'"},
-      {"param.txt", replace_line(good, "param", "param bogus=1"), "param", "unknown parameter 'bogus'"},
-      {"badparam.txt", replace_line(good, "param", "param K=0"), "", "'K'"},
+      {"param.txt", replace_key(good, "K", "bogus=1"), "bogus", "unknown parameter 'bogus'"},
+      {"badparam.txt", replace_key(good, "K", "K=0"), "", "'K'"},
       {"profile.txt", replace_line(good, "profile", "profile turbo"), "profile", "unknown profile"},
   };
   for (const Case& c : cases) {
@@ -186,9 +194,45 @@ TEST(Vectors, ProfileMismatchIsReported) {
 TEST(Vectors, SizeMismatchWithTheProfile) {
   // A file whose N says 8 but whose rows carry 16 steps fails on the first such row.
   std::string text = good_text();
-  const auto at = text.find("param N=8\n");
+  const auto at = text.find("\nN=8\n");
   ASSERT_NE(at, std::string::npos);
-  text.replace(at, 10, "param N=16\n");
+  text.replace(at, 5, "\nN=16\n");
   const std::string err = load_error("size.txt", text);
   EXPECT_NE(err.find("'u' has 16 values, expected 32"), std::string::npos) << err;
+}
+
+// Version 2 (parameters by name): any order, a parameter left out keeps its profile's value, and
+// the same file in version 1 form ("param" lines in the fixed order) reads to the same content.
+TEST(Vectors, ParametersByNameAndVersionOne) {
+  const TransactionFile f = sample_file(2);
+  const std::string v2 = format_transactions(f);
+  ASSERT_EQ(v2.rfind("mppi-vectors 2\nprofile ci\nK=64\nN=8\n", 0), 0u) << v2.substr(0, 80);
+  // The version 1 form of the same file.
+  std::string v1 = "mppi-vectors 1\n";
+  std::istringstream in(v2.substr(v2.find('\n') + 1));
+  for (std::string line; std::getline(in, line);) {
+    const bool param = line.find('=') != std::string::npos && line.find(' ') == std::string::npos;
+    v1 += (param ? "param " : "") + line + "\n";
+  }
+  const TransactionFile a = parse_transactions(v1, "v1.txt");
+  EXPECT_EQ(to_assignments(a.params), to_assignments(f.params));
+  EXPECT_EQ(format_transactions(a), v2);  // read as version 1, written as version 2
+  // Reordered and with the defaults left out: the same parameters.
+  std::string shuffled = v2;
+  for (const std::string key : {"dt", "wheelbase", "seed", "Q"}) {  // at the ci profile's values
+    const auto at = shuffled.find("\n" + key + "=");
+    shuffled.erase(at + 1, shuffled.find('\n', at + 1) - at);
+  }
+  const auto k = shuffled.find("\nK=64\n");
+  shuffled.erase(k + 1, 5);
+  shuffled.insert(shuffled.find("\ntest ") + 1, "K=64\n");
+  EXPECT_EQ(to_assignments(parse_transactions(shuffled, "s.txt").params), to_assignments(f.params));
+  // A parameter named twice, a version 1 line in a version 2 file, two on one line.
+  EXPECT_NE(load_error("twice.txt", replace_key(v2, "dt", "lambda=1")).find("parameter 'lambda' repeated (first on line"),
+            std::string::npos);
+  EXPECT_NE(load_error("p1.txt", replace_key(v2, "dt", "param dt=0.04")).find("'param' lines are format version 1"),
+            std::string::npos);
+  EXPECT_NE(load_error("two.txt", replace_key(v2, "dt", "dt=0.04 N=8")).find("one key=value word"), std::string::npos);
+  EXPECT_NE(load_error("junk.txt", replace_key(v2, "dt", "dt")).find("expected a key=value parameter line"),
+            std::string::npos);
 }

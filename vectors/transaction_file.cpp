@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
@@ -20,13 +21,14 @@ constexpr double kMaxMagnitude = 1e9;
 // from exhausting memory.
 constexpr std::size_t kMaxFileBytes = 256u << 20;
 
-// The parameter keys in the order to_assignments writes them.
-const std::vector<std::string>& parameter_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> out;
-    for (const auto& a : to_assignments(Params{})) out.push_back(a.substr(0, a.find('=')));
-    return out;
-  }();
+// Version 1's parameter block: exactly these keys, in this order (golden/params.hpp as of
+// version 1, frozen). A parameter added since takes its profile's value when a version 1 file
+// is read.
+const std::vector<std::string>& v1_parameter_names() {
+  static const std::vector<std::string> names = {
+      "K",     "N",  "dt", "wheelbase", "steer_max",    "accel_max", "lambda",           "alpha",
+      "sigma_var", "exp_clamp", "Q", "Qf", "R", "control_cost", "smoothing", "smoothing_window",
+      "iterations", "ref_window", "v_ref", "seed"};
   return names;
 }
 
@@ -103,6 +105,8 @@ class LineReader {
 
   double scalar(const std::string& key) { return number(key, expect(key, 1)[1]); }
 
+  int line() const { return lineno_; }
+
   // An error before any line (empty text) is reported at line 1, where the header belongs.
   [[noreturn]] void fail(const std::string& why) const {
     throw std::runtime_error(path_ + ":" + std::to_string(std::max(lineno_, 1)) + ": " + why);
@@ -135,38 +139,65 @@ TransactionFile parse_transactions(std::string_view text, const std::string& pat
   LineReader rd(text, path);
   TransactionFile f;
   std::vector<std::string> w;
-  if (!rd.next(w) || w[0] != "mppi-vectors") rd.fail("not an mppi-vectors file (first line must be 'mppi-vectors 1')");
-  if (w.size() != 2 || w[1] != std::to_string(kFormatVersion))
-    rd.fail("unsupported format version " + quoted_excerpt(w.size() > 1 ? w[1] : std::string()) + ", this reader knows " +
-            std::to_string(kFormatVersion));
+  if (!rd.next(w) || w[0] != "mppi-vectors")
+    rd.fail("not an mppi-vectors file (first line must be 'mppi-vectors " + std::to_string(kFormatVersion) + "')");
+  const std::string version = w.size() == 2 ? w[1] : std::string();
+  if (w.size() != 2 || (version != "1" && version != std::to_string(kFormatVersion)))
+    rd.fail("unsupported format version " + quoted_excerpt(w.size() > 1 ? w[1] : std::string()) +
+            ", this reader knows 1 and " + std::to_string(kFormatVersion));
   f.profile = rd.expect("profile", 1)[1];
   try {
     f.params = profile(f.profile);
   } catch (const std::invalid_argument& e) {
     rd.fail(e.what());
   }
-  // Parameter lines until "test": every parameter once, in the fixed order, so a file can
-  // neither fall back silently on a profile default nor set a value twice.
-  const std::vector<std::string>& names = parameter_names();
-  std::size_t next_name = 0;
-  for (;;) {
-    if (!rd.next(w)) rd.fail("unexpected end of file in the parameter block");
-    if (w[0] != "param") break;
-    if (w.size() != 2) rd.fail("'param' takes one key=value word");
+  auto apply = [&](const std::string& assignment) {
     try {
-      apply_override(f.params, w[1]);
+      apply_override(f.params, assignment);
     } catch (const std::invalid_argument& e) {
       rd.fail(e.what());
     }
-    const std::string key = w[1].substr(0, w[1].find('='));
-    const auto at = static_cast<std::size_t>(std::find(names.begin(), names.end(), key) - names.begin());
-    if (at > next_name) rd.fail("missing parameter '" + names[next_name] + "' before '" + key + "'");
-    if (at < next_name)
-      rd.fail("parameter '" + key + "' repeated or out of order" +
-              (next_name < names.size() ? ", expected '" + names[next_name] + "'" : std::string()));
-    ++next_name;
+  };
+  if (version == "1") {
+    // "param key=value" lines until "test": every version 1 parameter once, in the fixed order,
+    // so a file can neither fall back silently on a profile default nor set a value twice.
+    const std::vector<std::string>& names = v1_parameter_names();
+    std::size_t next_name = 0;
+    for (;;) {
+      if (!rd.next(w)) rd.fail("unexpected end of file in the parameter block");
+      if (w[0] != "param") break;
+      if (w.size() != 2) rd.fail("'param' takes one key=value word");
+      apply(w[1]);
+      const std::string key = w[1].substr(0, w[1].find('='));
+      const auto at = static_cast<std::size_t>(std::find(names.begin(), names.end(), key) - names.begin());
+      if (at == names.size()) rd.fail("parameter '" + key + "' is not part of format version 1");
+      if (at > next_name) rd.fail("missing parameter '" + names[next_name] + "' before '" + key + "'");
+      if (at < next_name)
+        rd.fail("parameter '" + key + "' repeated or out of order" +
+                (next_name < names.size() ? ", expected '" + names[next_name] + "'" : std::string()));
+      ++next_name;
+    }
+    if (next_name < names.size()) rd.fail("missing parameter '" + names[next_name] + "' before this line");
+  } else {
+    // key=value lines until "test", by name: any order, each key at most once, an unknown key
+    // rejected; a parameter not given keeps its profile's value (so a parameter added later,
+    // with its default in the profiles, leaves every recorded file valid).
+    std::map<std::string, int> seen;  // key -> line
+    for (;;) {
+      if (!rd.next(w)) rd.fail("unexpected end of file in the parameter block");
+      if (w[0] == "test") break;
+      if (w[0] == "param") rd.fail("'param' lines are format version 1; version 2 has key=value lines");
+      const std::size_t eq = w[0].find('=');
+      if (eq == std::string::npos || eq == 0)
+        rd.fail("expected a key=value parameter line or 'test <track> <start>', found " + quoted_excerpt(w[0]));
+      if (w.size() != 1) rd.fail("a parameter line is one key=value word, found " + std::to_string(w.size()));
+      const std::string key = w[0].substr(0, eq);
+      if (const auto it = seen.find(key); it != seen.end())
+        rd.fail("parameter '" + key + "' repeated (first on line " + std::to_string(it->second) + ")");
+      apply(w[0]);
+      seen[key] = rd.line();
+    }
   }
-  if (next_name < names.size()) rd.fail("missing parameter '" + names[next_name] + "' before this line");
   try {
     f.params.validate();
   } catch (const std::invalid_argument& e) {
@@ -210,7 +241,7 @@ std::string format_transactions(const TransactionFile& f) {
   std::ostringstream os;
   os << "mppi-vectors " << kFormatVersion << '\n';
   os << "profile " << f.profile << '\n';
-  for (const auto& a : to_assignments(f.params)) os << "param " << a << '\n';
+  for (const auto& a : to_assignments(f.params)) os << a << '\n';
   os << "test " << f.track << ' ' << f.start << '\n';
   os << "transactions " << f.transactions.size() << '\n';
   for (std::size_t i = 0; i < f.transactions.size(); ++i) {

@@ -10,7 +10,8 @@
 
 namespace mppi::vectors {
 
-inline constexpr int kFormatVersion = 1;
+// The version written; the reader also takes version 1 (FORMAT.md).
+inline constexpr int kFormatVersion = 2;
 
 struct TransactionFile {
   std::string profile;     // profile the parameters started from (informational)
