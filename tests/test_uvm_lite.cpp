@@ -21,6 +21,8 @@
 #include "Vtiny_adder_bug4.h"
 #include "common/atomic_file.hpp"
 #include "uvm_lite/ap_ctrl_hs.hpp"
+#include "uvm_lite/ap_ctrl_hs_check.hpp"
+#include "uvm_lite/ap_vld_check.hpp"
 #include "uvm_lite/ap_memory.hpp"
 #include "uvm_lite/cosim_report.hpp"
 #include "uvm_lite/coverage.hpp"
@@ -536,3 +538,65 @@ TEST(UvmLiteSequence, VectorFileAndGenerator) {
 }
 
 }  // namespace
+
+// The ap_vld contract: exactly once per transaction, in its ap_done cycle.
+TEST(UvmLiteApVldCheck, ExactlyOnceInTheDoneCycle) {
+  uvm::ReportServer rs(nullptr);
+  uvm::ApVldCheck check("ap_vld", rs);
+  uvm::AnalysisPort<uvm::ScalarCapture> j, s;
+  check.watch("j", j);
+  check.watch("s", s);
+  uvm::TxnTiming t;
+  t.id = 0;
+  t.done = 10;
+  j.write({1, 10});
+  s.write({2, 10});
+  check.done(t);
+  EXPECT_EQ(rs.count(uvm::Severity::error), 0u);
+  // Early (the port still holding the previous value), then in the done cycle too.
+  t.id = 1;
+  t.done = 20;
+  j.write({1, 15});
+  j.write({3, 20});
+  s.write({4, 20});
+  check.done(t);
+  ASSERT_EQ(rs.count(uvm::Severity::error), 1u);
+  EXPECT_NE(rs.messages().back().text.find("j_ap_vld high 1 time(s) outside the ap_done cycle 20 (first in cycle 15)"),
+            std::string::npos)
+      << rs.messages().back().text;
+  // Missing in the done cycle, and a valid after the last ap_done.
+  t.id = 2;
+  t.done = 30;
+  s.write({4, 30});
+  check.done(t);
+  EXPECT_NE(rs.messages().back().text.find("j_ap_vld low in the ap_done cycle 30"), std::string::npos);
+  s.write({5, 31});
+  check.check();
+  EXPECT_NE(rs.messages().back().text.find("s_ap_vld high in cycle 31 after the last ap_done"), std::string::npos);
+}
+
+// The ap_ctrl_hs relations on a bus driven by hand.
+TEST(UvmLiteApCtrlHsCheck, DoneOrReadyWhileIdle) {
+  struct Pins {
+    bool done = false, idle = true, ready = false;
+  } pins;
+  struct Bus {
+    Pins* p;
+    bool done() const { return p->done; }
+    bool idle() const { return p->idle; }
+    bool ready() const { return p->ready; }
+  };
+  uvm::ReportServer rs(nullptr);
+  uvm::ApCtrlHsCheck<Bus> check("relations", Bus{&pins}, rs);
+  check.sample(0);
+  pins.idle = false;
+  pins.done = pins.ready = true;
+  check.sample(1);
+  EXPECT_EQ(rs.count(uvm::Severity::error), 0u);
+  pins.idle = true;
+  check.sample(2);
+  check.sample(3);  // once per relation
+  ASSERT_EQ(rs.count(uvm::Severity::error), 2u);
+  EXPECT_NE(rs.messages()[0].text.find("ap_done and ap_idle both high in cycle 2"), std::string::npos);
+  EXPECT_NE(rs.messages()[1].text.find("ap_ready and ap_idle both high in cycle 2"), std::string::npos);
+}

@@ -6,9 +6,13 @@
 //
 // Checks: ap_done with nothing in flight, ap_ready without ap_start, ap_idle high while a
 // transaction is in progress or low while none is (with --x-initial unique and random reset
-// values that catches control state left out of the reset), and a watchdog: no ap_done within
-// `watchdog_cycles` of a transaction's ap_start is a fatal error naming it; on_timeout runs just
-// before, so the caller can dump a trace window or note where to rerun with one.
+// values that catches control state left out of the reset), and its own Watchdog (watchdog.hpp):
+// no ap_done within `watchdog_cycles` of a transaction's ap_start is a fatal error naming it
+// (0: none here; add a uvm::Watchdog on oldest() as a component of its own instead); on_timeout
+// runs just before, so the caller can dump a trace window or note where to rerun with one.
+//
+// Analysis ports: `started` (in the drive phase of the first ap_start cycle), `finished` (in the
+// sample phase of the ap_done cycle, after the hooks), each with the transaction's timing.
 //
 // Bus: void start(bool); bool done() const; bool idle() const; bool ready() const;
 #pragma once
@@ -23,17 +27,10 @@
 
 #include "uvm_lite/component.hpp"
 #include "uvm_lite/report_server.hpp"
+#include "uvm_lite/txn_timing.hpp"
+#include "uvm_lite/watchdog.hpp"
 
 namespace mppi::uvm {
-
-struct TxnTiming {
-  std::uint64_t id = 0;
-  std::uint64_t start = 0;  // first cycle with ap_start high
-  std::uint64_t ready = 0;  // cycle of ap_ready
-  std::uint64_t done = 0;   // cycle of ap_done
-  std::optional<std::uint64_t> interval;  // none for the first transaction
-  std::uint64_t latency() const { return done - start; }
-};
 
 template <class Bus>
 class ApCtrlHsAgent : public Component {
@@ -47,7 +44,12 @@ class ApCtrlHsAgent : public Component {
   ApCtrlHsAgent(std::string name, Bus bus, ReportServer& reports)
       : ApCtrlHsAgent(std::move(name), std::move(bus), reports, Config{}) {}
   ApCtrlHsAgent(std::string name, Bus bus, ReportServer& reports, Config config)
-      : Component(std::move(name)), bus_(std::move(bus)), reports_(reports), config_(config) {}
+      : Component(name), bus_(std::move(bus)), reports_(reports), config_(config),
+        watchdog_(std::move(name), reports, [this] { return oldest(); }, config.watchdog_cycles) {
+    watchdog_.on_timeout = [this](const TxnTiming& t, std::uint64_t cycle) {
+      if (on_timeout) on_timeout(t, cycle);
+    };
+  }
 
   // Queue transaction `txn`; its ap_start rises no earlier than `gap` cycles after the
   // previous ap_ready's cycle + 1 (gap 0 = back to back).
@@ -58,7 +60,14 @@ class ApCtrlHsAgent : public Component {
   Hook on_done;   // outputs complete
   std::function<void(const TxnTiming&, std::uint64_t cycle)> on_timeout;
 
+  AnalysisPort<TxnTiming> started, finished;
+
   const std::vector<TxnTiming>& completed() const { return completed_; }
+  // The oldest transaction started and not yet done (nullptr when none): what a watchdog watches.
+  const TxnTiming* oldest() const {
+    if (!in_flight_.empty()) return &in_flight_.front();
+    return current_ ? &*current_ : nullptr;
+  }
   bool busy() const override { return !queue_.empty() || current_ || !in_flight_.empty(); }
 
   void reset() override { bus_.start(false); }
@@ -70,6 +79,7 @@ class ApCtrlHsAgent : public Component {
       current_->start = cycle;
       queue_.pop_front();
       if (on_start) on_start(current_->id, cycle);
+      started.write(*current_);
     }
     bus_.start(current_.has_value());
   }
@@ -109,15 +119,10 @@ class ApCtrlHsAgent : public Component {
         in_flight_.pop_front();
         completed_.back().done = cycle;
         if (on_done) on_done(completed_.back().id, cycle);
+        finished.write(completed_.back());
       }
     }
-    if (const TxnTiming* t = oldest(); t && cycle - t->start >= config_.watchdog_cycles) {
-      if (on_timeout) on_timeout(*t, cycle);
-      reports_.fatal(name(), "transaction " + std::to_string(t->id) + ": no ap_done within " +
-                                 std::to_string(config_.watchdog_cycles) +
-                                 " cycles of its ap_start at cycle " + std::to_string(t->start),
-                     t->id);
-    }
+    watchdog_.sample(cycle);
   }
 
  private:
@@ -125,11 +130,6 @@ class ApCtrlHsAgent : public Component {
     std::uint64_t id;
     unsigned gap;
   };
-  const TxnTiming* oldest() const {
-    if (!in_flight_.empty()) return &in_flight_.front();
-    return current_ ? &*current_ : nullptr;
-  }
-
   Bus bus_;
   ReportServer& reports_;
   Config config_;
@@ -141,6 +141,7 @@ class ApCtrlHsAgent : public Component {
   std::uint64_t free_from_ = 0;
   std::optional<std::uint64_t> idle_flagged_;
   bool busy_flagged_ = false;
+  Watchdog watchdog_;
 };
 
 }  // namespace mppi::uvm

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -89,6 +90,7 @@ class ApMemoryPort : public Component {
                                    std::to_string(memory_.depth()) + ")");
     } else {
       ++reads_;
+      last_read_ = cycle;
       if (!in_range)
         reports_.error(name(), "read outside " + memory_.name() + ": address " +
                                    std::to_string(a) + " (depth " +
@@ -99,6 +101,8 @@ class ApMemoryPort : public Component {
   }
 
   std::uint64_t reads() const { return reads_; }
+  // The cycle of the latest read (none before the first).
+  std::optional<std::uint64_t> last_read_cycle() const { return last_read_; }
 
  private:
   struct Pending {
@@ -111,6 +115,7 @@ class ApMemoryPort : public Component {
   unsigned latency_;
   std::deque<Pending> pending_;
   std::uint64_t reads_ = 0;
+  std::optional<std::uint64_t> last_read_;
 };
 
 }  // namespace mppi::uvm

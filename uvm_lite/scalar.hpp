@@ -36,13 +36,16 @@ class ScalarDriver : public Component {
   std::uint64_t value_;
 };
 
+// One cycle of an ap_vld output with its valid high.
+struct ScalarCapture {
+  std::uint64_t value;
+  std::uint64_t cycle;
+};
+
 template <class Bus>
 class ScalarOutputMonitor : public Component {
  public:
-  struct Capture {
-    std::uint64_t value;
-    std::uint64_t cycle;
-  };
+  using Capture = ScalarCapture;
   ScalarOutputMonitor(std::string name, Bus bus) : Component(std::move(name)), bus_(std::move(bus)) {}
   void sample(std::uint64_t cycle) override {
     if (bus_.vld()) {
