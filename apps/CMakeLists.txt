@@ -10,9 +10,13 @@ add_library(mppi_testbench
   testbench/golden_check.cpp
   testbench/mppi_coverage.cpp
   testbench/accel_environment.cpp
+  testbench/accel_monitor.cpp
   testbench/regression.cpp
+  testbench/test_setup.cpp
   testbench/rtl_controller.cpp
   testbench/random_transactions.cpp
+  testbench/noise_corners.cpp
+  testbench/directed_transactions.cpp
 )
 target_include_directories(mppi_testbench PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mppi_testbench PUBLIC mppi_csim mppi_uvm_lite mppi_accel_loader OpenMP::OpenMP_CXX Threads::Threads)
@@ -26,6 +30,7 @@ add_executable(mppi
   cmd_closed_loop.cpp
   cmd_experiment.cpp
   cmd_record.cpp
+  cmd_directed.cpp
   cmd_bench.cpp
   cmd_precision.cpp
   cmd_csim_check.cpp

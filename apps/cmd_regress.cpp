@@ -16,15 +16,16 @@ void register_regress(CLI::App& app) {
     std::string shard = "0/1";
     std::uint64_t seed = 0;
     std::string random_profile = "paper";
+    bool no_mix = false;
   };
   auto o = std::make_shared<Opts>();
-  o->r.vectors = std::string(MPPI_VECTORS_DIR) + "/transactions";
+  o->r.vectors = std::string(MPPI_VECTORS_DIR) + "/transactions," + MPPI_VECTORS_DIR + "/directed";
   std::string designs;
   for (const auto& d : vl::built_accel_designs()) designs += (designs.empty() ? "" : ", ") + d;
   auto* cmd = app.add_subcommand("regress", "recorded transactions through the Verilated accelerator: bit-exact vs the C "
                                             "simulation, within tolerance of golden; cycle table and reports");
   cmd->add_option("--design", o->r.design, "built design (" + designs + ") or a model plugin .so")->capture_default_str();
-  cmd->add_option("--vectors", o->r.vectors, "directory of recorded transaction files")->capture_default_str();
+  cmd->add_option("--vectors", o->r.vectors, "directories of transaction files, comma-separated (the recorded and the directed ones)")->capture_default_str();
   cmd->add_option("--tests", o->r.tests, "all, none, a count (the first N files), or test names (e.g. track1_start00,track2)")
       ->capture_default_str();
   cmd->add_option("--random", o->r.random_tests, "also run this many generated tests of 20 constrained-random transactions")
@@ -35,11 +36,17 @@ void register_regress(CLI::App& app) {
   cmd->add_option("--shard", o->shard, "run only shard I of N (file i goes to shard i mod N)")->capture_default_str();
   cmd->add_option("--transactions", o->r.transactions, "per file, 0 = all")->capture_default_str();
   cmd->add_option("--jobs,-j", o->r.jobs, "worker threads, each with its own model")->capture_default_str();
-  cmd->add_option("--gap", o->r.gap, "idle cycles between ap_ready and the next ap_start (0: back to back)")
+  auto* gap = cmd->add_option("--gap", o->r.gap, "the same idle cycles between ap_ready and every next ap_start "
+                                                 "(0: back to back); turns the start/idle mix off");
+  cmd->add_flag("--no-mix", o->no_mix, "no start/idle mix: back to back (or --gap), 4 reset cycles, no X randomisation "
+                                    "unless --seed");
+  cmd->add_option("--mix-seed", o->r.mix_seed, "seed of the per-test start/idle mix (gaps 0, 1 and 2..300, reset "
+                                               "1..16 cycles, an X seed per test)")
       ->capture_default_str();
   cmd->add_option("--watchdog", o->r.watchdog, "cycles without ap_done before a transaction fails (0: from the design)")
       ->capture_default_str();
-  auto* seed = cmd->add_option("--seed", o->seed, "random X initial values with this +verilator+seed+");
+  auto* seed = cmd->add_option("--seed", o->seed, "random X initial values with this +verilator+seed+ in every test "
+                                                  "(default: a seed per test from the mix)");
   cmd->add_option("--out", o->r.out, "report directory")->capture_default_str();
   cmd->add_option("--junit", o->r.junit, "also write the JUnit XML to this file");
   cmd->add_flag("--trace-on-fail", o->r.trace_on_fail, "rerun a failing test tracing its first failing transaction");
@@ -47,8 +54,9 @@ void register_regress(CLI::App& app) {
   cmd->add_option("--trace-from", o->r.trace_from, "first traced cycle (of that test's run)");
   cmd->add_option("--trace-to", o->r.trace_to, "last traced cycle");
   cmd->add_flag("--quiet,-q", o->r.quiet, "no per-test progress lines");
-  cmd->callback([o, seed] {
+  cmd->callback([o, seed, gap] {
     parse_shard(o->shard, o->r.shard, o->r.shards);
+    if (gap->count() || o->no_mix) o->r.start_mix = false;
     o->r.random_params = profile(o->random_profile);
     if (seed->count()) o->r.x_seed = o->seed;
     const tb::RegressionSummary s = tb::run_regression(o->r, std::cout);

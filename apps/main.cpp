@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   mppi::cli::register_regress(app);
   mppi::cli::register_mutate(app);
   mppi::cli::register_rtl_bench(app);
+  mppi::cli::register_directed(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -16,5 +16,6 @@ void register_rtl_gen(CLI::App& app);
 void register_regress(CLI::App& app);
 void register_mutate(CLI::App& app);
 void register_rtl_bench(CLI::App& app);
+void register_directed(CLI::App& app);
 
 }  // namespace mppi::cli

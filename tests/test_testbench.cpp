@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <set>
 #include <sstream>
 #include <string>
@@ -15,8 +16,12 @@
 
 #include "apps/csim/csim_controller.hpp"
 #include "apps/testbench/accel_environment.hpp"
+#include "apps/testbench/directed_transactions.hpp"
+#include "apps/testbench/noise_corners.hpp"
 #include "apps/testbench/random_transactions.hpp"
 #include "apps/testbench/regression.hpp"
+#include "apps/testbench/test_setup.hpp"
+#include "golden/noise.hpp"
 #include "vectors/transaction_file.hpp"
 
 using namespace mppi;
@@ -213,6 +218,7 @@ TEST(Testbench, TraceWindowNamesTheStages) {
   tb::RegressionOptions o = options(kVectorsCi, temp_dir("trace"));
   o.tests = "1";
   o.transactions = 2;
+  o.start_mix = false;  // 4 reset cycles, back to back: the window below
   o.trace = o.out + "/t1.vcd";
   o.trace_from = 430;  // the second transaction: 4 reset cycles + 421 for the first
   o.trace_to = 860;
@@ -265,3 +271,56 @@ TEST(Testbench, BadSelectionsAreErrors) {
 }
 
 }  // namespace
+
+// The noise corners are reached by running the mixing back: fmix32 and xorshift32 inverted.
+TEST(DirectedVectors, NoiseInversesReachTheChosenStates) {
+  std::mt19937 rng(3);
+  for (int i = 0; i < 1000; ++i) {
+    const uint32_t x = rng();
+    ASSERT_EQ(tb::fmix32_inverse(noise::fmix32(x)), x);
+    uint32_t s = x;
+    noise::xorshift32(s);
+    ASSERT_EQ(tb::xorshift32_inverse(s), x);
+    const uint32_t step = rng(), k = rng() % 512, state = x | 1u;
+    ASSERT_EQ(noise::trajectory_state(tb::seed_for_state(state, step, k), step, k), state);
+  }
+  const uint32_t seed = tb::seed_for_zero_state(77, 300);
+  EXPECT_EQ(noise::trajectory_state(seed, 77, 300), noise::kZeroSeedReplacement);
+  const tb::NoiseCornerHits h = tb::noise_corner_hits(seed, 77, 512, 16);
+  ASSERT_TRUE(h.zero_state.has_value());
+  EXPECT_EQ(*h.zero_state, 300);
+}
+
+// vectors/directed/ is what the generator makes for the paper design's P and G today (so a change
+// of the design, the noise or the parameters shows here: regenerate with mppi directed).
+TEST(DirectedVectors, CommittedFilesAreCurrent) {
+  const vl::AccelInfo info = vl::load_accel_model(vl::accel_plugin_path("paper"))->info();
+  const auto tests = tb::directed_tests(profile("paper"), info.P, info.G);
+  ASSERT_EQ(tests.size(), 3u);
+  const std::string dir = std::string(MPPI_VECTORS_DIR) + "/directed/";
+  for (const auto& t : tests) {
+    EXPECT_EQ(vectors::format_transactions(t.file), slurp(dir + t.name + ".txt")) << t.name;
+    EXPECT_EQ(t.file.transactions.size(), t.reaches.size());
+  }
+  EXPECT_EQ(tb::directed_readme(tests, info.P, info.G), slurp(dir + "README.md"));
+}
+
+// The per-test start/idle mix: reproducible from the name, every kind of gap in each test.
+TEST(Testbench, StartIdleMixPerTest) {
+  tb::RegressionOptions o;
+  const tb::TestSetup a = tb::test_setup(o, "track1_start00", 20), b = tb::test_setup(o, "track1_start00", 20);
+  EXPECT_EQ(a.gaps, b.gaps);
+  EXPECT_EQ(a.x_seed, b.x_seed);
+  ASSERT_TRUE(a.x_seed.has_value());
+  EXPECT_GE(a.reset_cycles, 1u);
+  EXPECT_LE(a.reset_cycles, 16u);
+  EXPECT_EQ(std::count(a.gaps.begin(), a.gaps.end(), 0u), 8);
+  EXPECT_EQ(std::count(a.gaps.begin(), a.gaps.end(), 1u), 4);
+  EXPECT_NE(tb::test_setup(o, "track1_start01", 20).x_seed, a.x_seed);
+  o.start_mix = false;
+  o.gap = 3;
+  const tb::TestSetup c = tb::test_setup(o, "track1_start00", 5);
+  EXPECT_EQ(c.gaps, std::vector<unsigned>(5, 3u));
+  EXPECT_FALSE(c.x_seed.has_value());
+  EXPECT_EQ(c.reset_cycles, 4u);
+}

@@ -1,9 +1,11 @@
 // AccelEnvironment: the MPPI testbench around one AccelModel. uvm_lite's Vitis agents drive
 // mppi_accel's ports (ap_ctrl_hs; x0, u_in, xref served as latency-1 RAMs; seed and step
-// scalars), monitors collect u_out and the ap_vld scalars, and two scoreboards check every
-// transaction: bit-exact against the C simulation, and within the kernel tolerance of the
-// recorded golden outputs. Per transaction it keeps a record: timing, pass/fail, and the
-// coverage values.
+// scalars); monitors capture u_out and the ap_vld scalars; AccelMonitor publishes each finished
+// transaction on its analysis port, to which the checks (connect_checks: the two scoreboards,
+// bit-exact vs the C simulation and within the kernel tolerance of golden, read-once,
+// write-once, write phase, latency) and the records and coverage subscribe; pin-level checks
+// (ap_ctrl_hs relations, ap_vld timing, watchdog) watch the agents. Per transaction it keeps a
+// record: timing, pass/fail, and the coverage values.
 #pragma once
 
 #include <array>
@@ -14,15 +16,20 @@
 #include <string>
 #include <vector>
 
+#include "apps/testbench/accel_monitor.hpp"
 #include "apps/testbench/accel_transaction.hpp"
-#include "apps/testbench/golden_check.hpp"
+#include "apps/testbench/checks/scoreboard_check.hpp"
+#include "apps/testbench/checks/transaction_check.hpp"
 #include "apps/testbench/mppi_coverage.hpp"
 #include "uvm_lite/ap_ctrl_hs.hpp"
+#include "uvm_lite/ap_ctrl_hs_check.hpp"
 #include "uvm_lite/ap_memory.hpp"
+#include "uvm_lite/ap_vld_check.hpp"
 #include "uvm_lite/environment.hpp"
 #include "uvm_lite/scalar.hpp"
 #include "uvm_lite/scoreboard.hpp"
 #include "uvm_lite/vitis_buses.hpp"
+#include "uvm_lite/watchdog.hpp"
 #include "verilator/accel_model.hpp"
 
 namespace mppi::tb {
@@ -72,6 +79,7 @@ class AccelEnvironment : public uvm::Environment {
   };
   AccelEnvironment(vl::AccelModel& model, uvm::Clock& clock, uvm::ReportServer& reports,
                    const hls::KernelParams& kp, Config config);
+  ~AccelEnvironment() override;
 
   // Queues t (its id must be unique) to start `gap` idle cycles after the previous ap_ready;
   // computes its expected outputs now.
@@ -80,16 +88,23 @@ class AccelEnvironment : public uvm::Environment {
   const std::vector<uvm::TxnTiming>& completed() const { return ctrl_.completed(); }
   const std::map<std::uint64_t, TransactionRecord>& records() const { return records_; }
   const MppiCoverage& coverage() const { return coverage_; }
-  const uvm::Scoreboard<AccelTransaction>& exact() const { return exact_; }
-  const uvm::Scoreboard<AccelTransaction>& golden() const { return golden_; }
+  const uvm::Scoreboard<AccelTransaction>& exact() const { return exact_->board(); }
+  const uvm::Scoreboard<AccelTransaction>& golden() const { return golden_->board(); }
   // The scalars' port widths and formats, from the kernel formats.
   const hls::KernelParams& kernel() const { return *kp_; }
   // Called when a transaction completes (closed-loop use).
   std::function<void(const TransactionRecord&)> on_record;
+  // The watchdog (its on_timeout: dump a trace window, note where to rerun).
+  uvm::Watchdog& watchdog() { return watchdog_; }
 
  private:
-  void start(std::uint64_t id);
-  void done(std::uint64_t id, std::uint64_t cycle);
+  // The checks, in one place: each a component subscribed to the expected items and to the
+  // monitor's finished transactions (checks/transaction_check.hpp), or to the agents' ports.
+  void connect_checks();
+  template <class Check, class... Args>
+  Check& check(Args&&... args);
+  void load_inputs(std::uint64_t id);
+  void record(const FinishedTransaction& f);
 
   vl::AccelModel& model_;
   uvm::ReportServer& reports_;
@@ -109,15 +124,25 @@ class AccelEnvironment : public uvm::Environment {
   uvm::ScalarOutputMonitor<HealthBus<Pins>> health_;
   uvm::ScalarOutputMonitor<U0SteerBus<Pins>> u0_steer_;
   uvm::ScalarOutputMonitor<U0AccelBus<Pins>> u0_accel_;
-  uvm::Scoreboard<AccelTransaction> exact_;
-  uvm::Scoreboard<AccelTransaction> golden_;
+  AccelMonitor monitor_;
+  uvm::AnalysisPort<AccelTransaction> expected_;  // at submit: the C simulation's outputs
+  // Pin-level checks (uvm_lite).
+  uvm::ApCtrlHsCheck<uvm::ApCtrlBus<Pins>> protocol_;
+  uvm::ApVldCheck ap_vld_;
+  uvm::Watchdog watchdog_;
+  // Transaction checks (checks/), owned here; the two scoreboards also by name for the tests.
+  std::vector<std::unique_ptr<TransactionCheck>> checks_;
+  ScoreboardCheck* exact_ = nullptr;
+  ScoreboardCheck* golden_ = nullptr;
   MppiCoverage coverage_;
-  std::map<std::uint64_t, AccelTransaction> items_;
-  std::map<std::uint64_t, hls::KernelOutput> csim_;
+  struct Pending {
+    AccelTransaction item;
+    unsigned gap;
+    hls::KernelOutput csim;
+  };
+  std::map<std::uint64_t, Pending> pending_;
   std::map<std::uint64_t, TransactionRecord> records_;
-  // Read counts of the three input ports at the last ap_start and the last ap_done: each word
-  // read exactly once per transaction, and nothing read while idle (rtl_gen/ACCELERATOR.md).
-  std::array<std::uint64_t, 3> reads_at_start_{}, reads_at_done_{};
+  std::optional<int64_t> last_j_min_;  // the previous finished transaction's (coverage: the trend)
 };
 
 }  // namespace mppi::tb

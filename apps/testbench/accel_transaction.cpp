@@ -13,6 +13,14 @@ std::uint64_t word(int64_t raw) { return static_cast<std::uint64_t>(raw); }
 
 }  // namespace
 
+int64_t signed_of(std::uint64_t v, int w) {
+  v &= w >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << w) - 1;
+  return w < 64 && ((v >> (w - 1)) & 1) != 0 ? static_cast<int64_t>(v) - (int64_t{1} << w) : static_cast<int64_t>(v);
+}
+std::uint64_t port_bits(int64_t raw, int w) {
+  return static_cast<std::uint64_t>(raw) & (w >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << w) - 1);
+}
+
 std::vector<uvm::Field> AccelTransaction::fields() const {
   const hls::KernelFormats& f = kp->fmt;
   std::vector<std::uint64_t> u;

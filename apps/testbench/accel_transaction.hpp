@@ -34,6 +34,11 @@ struct AccelTransaction : uvm::SequenceItem {
   StepOutput output_value() const;
 };
 
+// A port word of width w as a signed integer (two's complement), and a raw integer as the w-bit
+// port word.
+int64_t signed_of(std::uint64_t v, int w);
+std::uint64_t port_bits(int64_t raw, int w);
+
 // The expected item: `t` with the C simulation's outputs (and its observations in *out).
 AccelTransaction expected_by_csim(const AccelTransaction& t, hls::KernelOutput* out = nullptr);
 

@@ -59,7 +59,17 @@ RandomTransactions random_transactions(const Params& p, int count, std::uint64_t
       in.xref(t, 3) = v_ref;
     }
     in.seed = static_cast<uint32_t>(rng());
-    in.step = static_cast<uint32_t>(rng() % 100000);
+    in.step = static_cast<uint32_t>(rng());  // the full 32-bit range (a lap's steps stay below 2^17)
+    if (stress && rng() % 3 == 0) {
+      // Every input drawn from the full range of its format (hls/kernel_params.hpp: positions
+      // +-512 m, speed +-32 m/s, controls +-16, any yaw): far beyond any plausible step.
+      auto full = [&](double range) { return U(-range, range); };
+      in.x0 << full(511.9), full(511.9), full(pi), full(31.9);
+      for (int t = 0; t < p.N; ++t) {
+        in.u.row(t) << full(15.99), full(15.99);
+        in.xref.row(t) << full(511.9), full(511.9), full(pi), full(31.9);
+      }
+    }
     f.transactions.push_back({in, golden.solve(in)});
     r.in_domain.push_back(!stress);
   }

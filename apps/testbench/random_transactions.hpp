@@ -17,7 +17,9 @@ namespace mppi::tb {
 // Half the transactions stay inside the domain the golden tolerance is derived for
 // (apps/csim_accuracy.hpp: at most 0.25 m per step, i.e. v <= 6.25 m/s at dt 0.04, with a
 // reference within about 1 m); the other half are stress cases outside it (fast, far off the
-// reference, near the edge of the map), for which only the bit-exact check applies.
+// reference, near the edge of the map; a third of them with every input drawn from the full
+// range of its format), for which only the bit-exact check applies. Noise steps span the full
+// 32-bit range.
 struct RandomTransactions {
   vectors::TransactionFile file;  // named "random_s<seed>"
   std::vector<bool> in_domain;    // per transaction: the golden tolerance applies

@@ -17,6 +17,7 @@
 #include "apps/csim/csim_controller.hpp"
 #include "apps/testbench/accel_environment.hpp"
 #include "apps/testbench/random_transactions.hpp"
+#include "apps/testbench/test_setup.hpp"
 #include "common/atomic_file.hpp"
 #include "common/text.hpp"
 #include "uvm_lite/cosim_report.hpp"
@@ -46,8 +47,12 @@ class FileTest final : public uvm::Test {
       : uvm::Test(name, reports), o_(o), design_(design), file_(file), domain_(golden_domain), trace_(std::move(trace)) {}
 
   void build() override {
+    const std::size_t n = o_.transactions > 0 ? std::min<std::size_t>(o_.transactions, file_.transactions.size())
+                                              : file_.transactions.size();
+    setup = test_setup(o_, name(), n);
+    reset_cycles = setup.reset_cycles;
     std::vector<std::string> args;
-    if (o_.x_seed) args = vl::x_random_args(*o_.x_seed);
+    if (setup.x_seed) args = vl::x_random_args(*setup.x_seed);
     model_ = vl::load_accel_model(vl::accel_plugin_path(design_), args);
     if (trace_) model_->trace_window(trace_->file, trace_->from, trace_->to);
     clock_ = std::make_unique<AccelClock>(*model_);
@@ -55,8 +60,6 @@ class FileTest final : public uvm::Test {
     const hls::KernelParams kp = kernel_params(file_.params, lanes);
     env_ = std::make_unique<AccelEnvironment>(*model_, *clock_, reports(), kp, AccelEnvironment::Config{o_.watchdog, true});
     const auto t0 = Clock::now();
-    const std::size_t n = o_.transactions > 0 ? std::min<std::size_t>(o_.transactions, file_.transactions.size())
-                                              : file_.transactions.size();
     for (std::size_t i = 0; i < n; ++i) {
       AccelTransaction t;
       t.id = i;
@@ -64,7 +67,7 @@ class FileTest final : public uvm::Test {
       t.kp = std::make_shared<const hls::KernelParams>(kp);
       t.in = kernel_input(kp, file_.transactions[i].in);
       if (domain_.empty() || domain_[i]) t.golden = file_.transactions[i].out;
-      env_->submit(t, o_.gap);
+      env_->submit(t, setup.gaps[i]);
     }
     csim_seconds = seconds_since(t0);
     run_start_ = Clock::now();
@@ -82,6 +85,7 @@ class FileTest final : public uvm::Test {
 
   double csim_seconds = 0, sim_seconds = 0;
   std::uint64_t cycles = 0;
+  TestSetup setup;
 
  private:
   const RegressionOptions& o_;
@@ -104,6 +108,7 @@ struct FileResult {
   double csim_seconds = 0, sim_seconds = 0;
   std::string trace;  // the failure trace written, if any
   std::string design;
+  std::string setup;  // TestSetup::describe()
 };
 
 std::string stem_of(const std::string& path) { return fs::path(path).stem().string(); }
@@ -128,6 +133,7 @@ FileResult run_file(const RegressionOptions& o, const std::string& design, const
   r.cycles = test.cycles;
   r.csim_seconds = test.csim_seconds;
   r.sim_seconds = test.sim_seconds;
+  r.setup = test.setup.describe();
   if (test.model()) r.design = test.model()->info().design;
   if (const AccelEnvironment* env = test.environment()) {
     for (const auto& [id, rec] : env->records()) r.records.push_back(rec);
@@ -223,7 +229,12 @@ std::string design_for(int K, int N) {
 }
 
 std::vector<std::string> select_tests(const std::string& dir, const std::string& tests) {
-  std::vector<std::string> all = vectors::list_transaction_files(dir);
+  // dir: one directory, or several separated by commas (their files in that order).
+  std::vector<std::string> all;
+  std::stringstream dirs(dir);
+  for (std::string d; std::getline(dirs, d, ',');)
+    if (!d.empty())
+      for (std::string& f : vectors::list_transaction_files(d)) all.push_back(std::move(f));
   if (all.empty()) throw std::runtime_error(dir + ": no transaction files");
   if (tests.empty() || tests == "all") return all;
   if (std::all_of(tests.begin(), tests.end(), [](char c) { return c >= '0' && c <= '9'; })) {
@@ -291,6 +302,9 @@ RegressionSummary run_regression(const RegressionOptions& o, std::ostream& out) 
   if (info.K) out << " (K=" << info.K << " N=" << info.N << " P=" << info.P << ", generated FSM " << info.cycles << " cycles)";
   out << ", " << o.jobs << " job(s)";
   if (o.x_seed) out << ", X seed " << *o.x_seed;
+  if (o.start_mix)
+    out << ", start/idle mix " << o.mix_seed << " (per test: gaps 0, 1, 2.." << o.max_gap << ", reset 1..16, "
+        << (o.x_seed ? "" : "an X seed, ") << "shown with a failure)";
   out << "\n" << std::flush;
 
   std::vector<FileResult> results(tests.size());
@@ -331,7 +345,7 @@ RegressionSummary run_regression(const RegressionOptions& o, std::ostream& out) 
                       tests.size(), r.name.c_str(), pass, r.records.size(), static_cast<unsigned long long>(r.cycles),
                       r.sim_seconds > 0 ? r.cycles / r.sim_seconds / 1e3 : 0.0, seconds_since(t0));
         out << line;
-        if (r.errors) out << "          first error: " << first_error(r, std::nullopt) << "\n";
+        if (r.errors) out << "          first error: " << first_error(r, std::nullopt) << " (" << r.setup << ")\n";
         if (!r.trace.empty()) out << "          trace: " << r.trace << "\n";
         out << std::flush;
       }
@@ -350,7 +364,7 @@ RegressionSummary run_regression(const RegressionOptions& o, std::ostream& out) 
   uvm::ReportServer merged(nullptr);
   std::uint64_t offset = 0, id = 0;
   const hls::KernelParams kp0 = kernel_params(params, info.lanes());
-  MppiCoverage coverage(kp0);
+  MppiCoverage coverage(kp0, info.G);
   for (const auto& f : results) {
     for (const auto& t : f.records) {
       ++s.transactions;

@@ -19,7 +19,7 @@ namespace mppi::tb {
 struct RegressionOptions {
   std::string design = "auto";   // a built design (vl::accel_plugin_path), a plugin file, or auto:
                                  // the built design with the vectors' K and N
-  std::string vectors;           // directory of transaction files
+  std::string vectors;           // directory of transaction files, or several separated by commas
   std::string tests = "all";     // "all", "none", a count (the first N files) or names, comma-separated
   int random_tests = 0;          // also this many generated tests of 20 (random_transactions.hpp)
   std::uint64_t random_seed = 1; // the first generated test's seed (then +1 each)
@@ -27,9 +27,14 @@ struct RegressionOptions {
   int shard = 0, shards = 1;     // file i (in name order, after --tests) runs in shard i mod shards
   int transactions = 0;          // per file, 0: all
   int jobs = 1;                  // worker threads
-  unsigned gap = 0;              // idle cycles between ap_ready and the next ap_start
+  unsigned gap = 0;              // idle cycles between ap_ready and the next ap_start (start_mix off)
+  // Start/idle variety per test (test_setup.hpp): mixed gaps (0, 1, 2..max_gap), a random reset
+  // length and random X initial values, from a seed per test (its name and mix_seed).
+  bool start_mix = true;
+  std::uint64_t mix_seed = 1;
+  unsigned max_gap = 300;
   std::uint64_t watchdog = 0;    // cycles; 0: from the design's cycle count
-  std::optional<std::uint64_t> x_seed;  // random X initial values with this seed
+  std::optional<std::uint64_t> x_seed;  // random X initial values with this seed (all tests)
   std::string out = "regress";   // report directory
   std::string junit;             // also write the JUnit XML here
   bool trace_on_fail = false;    // rerun a failing file tracing its first failing transaction

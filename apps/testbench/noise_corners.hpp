@@ -1,0 +1,41 @@
+// The corners of the noise definition (vectors/NOISE.md) and how to reach them. fmix32 is a
+// bijection and xorshift32 is invertible, so for any trajectory k, noise step s and horizon step t
+// there is a seed that makes a chosen draw of k take a chosen value: run the draw back to the
+// trajectory's initial state, then the two mixing steps back to the seed.
+//
+// Corners (chance per trajectory or per draw when random): the zero-state replacement (the second
+// fmix32 gives 0: state0 = 0x6D2B79F5, 2^-32), U1 = 1 exactly (m1 = 2^24: a = 0xFFFFFFxx, R = 0,
+// 2^-24), the largest radius (m1 = 1: a < 2^8, R = 5.768, 2^-24), and U2 on a quadrant boundary
+// (m2 = q 2^22, 2^-24 each).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace mppi::tb {
+
+enum class NoiseCorner { kZeroState, kU1One, kRadiusMax, kQuadrant };
+std::string to_string(NoiseCorner c);
+
+uint32_t fmix32_inverse(uint32_t h);
+uint32_t xorshift32_inverse(uint32_t s);
+
+// The seed under which trajectory k at noise step s starts from state0 (state0 != 0), or, with
+// zero_state, the seed whose second mixing gives 0 (so the replacement 0x6D2B79F5 is used).
+uint32_t seed_for_state(uint32_t state0, uint32_t step, uint32_t k);
+uint32_t seed_for_zero_state(uint32_t step, uint32_t k);
+
+// The seed that makes trajectory k at noise step s draw `word` as its draw number `draw`
+// (0-based: horizon step t draws 2t (a, giving m1) and 2t + 1 (b, giving m2)).
+uint32_t seed_for_draw(uint32_t word, int draw, uint32_t step, uint32_t k);
+
+// What one transaction's noise reaches: the first trajectory (in k order) at each corner.
+struct NoiseCornerHits {
+  std::optional<int> zero_state, u1_one, radius_max;  // trajectory k
+  std::optional<int> quadrant;  // trajectory k with m2 on a quadrant boundary or just below one
+  int quadrant_q = -1;          // 0..3: m2 = q 2^22; 4..7: m2 = (q - 3) 2^22 - 1
+};
+NoiseCornerHits noise_corner_hits(uint32_t seed, uint32_t step, int K, int N);
+
+}  // namespace mppi::tb
