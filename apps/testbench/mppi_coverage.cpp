@@ -20,8 +20,7 @@ constexpr hls::SignalClass kSatClasses[] = {hls::SignalClass::kState, hls::Signa
                                             hls::SignalClass::kWeight, hls::SignalClass::kInternal};
 
 // Whether a class can saturate in the kernel's formats: noise cannot (|w| <= 5.768 sigma < 8.2, in a
-// +-16 format), nor weights (in (0, 1]) or the ops' internal formats; their "some" bins stay as
-// alarms, their goals at 50%.
+// +-16 format), nor weights (in (0, 1]) or the ops' internal formats.
 bool saturates(hls::SignalClass s) {
   return s != hls::SignalClass::kNoise && s != hls::SignalClass::kWeight && s != hls::SignalClass::kInternal;
 }
@@ -48,10 +47,15 @@ MppiCoverage::MppiCoverage(const hls::KernelParams& kp, int G) : kp_(kp), G_(G) 
   c.coverpoint("exp_clamp_hits", {uvm::Bin::value("none", 0), uvm::Bin::range("under_10pct", 1, K / 10),
                                   uvm::Bin::range("10_to_50pct", K / 10 + 1, K / 2),
                                   uvm::Bin::range("over_50pct", K / 2 + 1, K)});
-  for (hls::SignalClass s : kSatClasses)
-    c.coverpoint(std::string("saturation_") + hls::to_string(s),
-                 {uvm::Bin::value("none", 0), uvm::Bin::range("some", 1, kInf)},
-                 {.at_least = 1, .goal = saturates(s) ? 100.0 : 50.0});
+  // A class that can saturate needs both bins hit; one that cannot (noise, weight, internal) has
+  // only the "some" bin, an alarm that is no goal (0%): no goal here is met by "none" alone.
+  for (hls::SignalClass s : kSatClasses) {
+    const std::string name = std::string("saturation_") + hls::to_string(s);
+    if (saturates(s))
+      c.coverpoint(name, {uvm::Bin::value("none", 0), uvm::Bin::range("some", 1, kInf)});
+    else
+      c.coverpoint(name, {uvm::Bin::range("some", 1, kInf)}, {.at_least = 1, .goal = 0.0});
+  }
   // Weight concentration: the normaliser sum_k exp(-(J_k - Jmin)/lambda), in [1, K], is the
   // number of trajectories that effectively carry the update.
   c.coverpoint("weight_concentration", {uvm::Bin::value("one", 1), uvm::Bin::range("few", 2, std::max<int64_t>(2, K / 64)),
