@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The main job: set-up if needed, build, then the RTL regression and its report:
 #   1. the recorded transactions through the C simulation against golden (csim-check);
-#   2. every recorded transaction (55 tests x 20 at profile paper) through the Verilated
-#      accelerator (mppi regress): bit-exact against the C simulation, within the documented
-#      tolerance of golden, latency checked against the generated FSM, plus 20 generated tests
+#   2. every recorded transaction (55 tests x 20 at profile paper) and the directed ones
+#      (vectors/directed/: noise corners and value classes) through the Verilated accelerator
+#      (mppi regress), each test with its own start/idle mix (gaps 0, 1, 2..300, a random reset
+#      length, an X seed per test): bit-exact against the C simulation, within the documented
+#      tolerance of golden, the protocol checks, latency checked against the generated FSM, plus 20 generated tests
 #      of constrained-random transactions (apps/testbench/random_transactions.hpp) for the
 #      coverage the recorded steps miss; the Vitis-cosim-style cycle table, per-transaction CSV,
 #      JUnit XML and functional coverage in $OUT.
