@@ -68,6 +68,7 @@ int main(int argc, char** argv) {
   mppi::cli::register_coverage_merge(app);
   mppi::cli::register_mutate(app);
   mppi::cli::register_rtl_bench(app);
+  mppi::cli::register_directed(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -77,6 +77,9 @@ void print_header(const RegressionOptions& o, const vl::AccelInfo& info, std::si
   if (info.K) out << " (K=" << info.K << " N=" << info.N << " P=" << info.P << ", generated FSM " << info.cycles << " cycles)";
   out << ", " << o.jobs << " job(s)";
   if (o.x_seed) out << ", X seed " << *o.x_seed;
+  if (o.start_mix)
+    out << ", start/idle mix " << o.mix_seed << " (per test: gaps 0, 1, 2.." << o.max_gap << ", reset 1..16, "
+        << (o.x_seed ? "" : "an X seed, ") << "shown with a failure)";
   out << "\n" << std::flush;
 }
 
@@ -92,13 +95,15 @@ std::string design_for(int K, int N) {
 }
 
 std::vector<std::string> select_tests(const std::string& dir, const std::string& tests) {
-  std::error_code ec;
-  if (fs::is_regular_file(dir, ec)) {  // one file: the selection is that file
-    if (tests.empty() || tests == "all" || tests == stem_of(dir) || tests == "1") return {dir};
-    throw std::runtime_error("--tests " + tests + ": --vectors names one file, " + dir);
+  // dir: directories or files, comma-separated (their files in that order).
+  std::vector<std::string> all;
+  for (const std::string& d : split(dir)) {
+    std::error_code ec;
+    if (fs::is_regular_file(d, ec)) all.push_back(d);
+    else if (fs::is_directory(d, ec))
+      for (std::string& f : vectors::list_transaction_files(d)) all.push_back(std::move(f));
+    else throw std::runtime_error(d + ": no such file or directory of transaction files");
   }
-  if (!fs::is_directory(dir, ec)) throw std::runtime_error(dir + ": no such file or directory of transaction files");
-  std::vector<std::string> all = vectors::list_transaction_files(dir);
   if (all.empty()) throw std::runtime_error(dir + ": no transaction files");
   if (tests.empty() || tests == "all") return all;
   if (std::all_of(tests.begin(), tests.end(), [](char c) { return c >= '0' && c <= '9'; })) {
@@ -243,7 +248,7 @@ RegressionSummary run_regression(const RegressionOptions& o_in, std::ostream& ou
   const vl::AccelInfo info = resolve_design(o, params, design);
   print_header(o, info, tests.size(), out);
   const std::vector<FileResult> results = run_pool(o, design, info, tests, out);
-  Aggregate a(kernel_params(params, info.lanes()));
+  Aggregate a(kernel_params(params, info.lanes()), info.G);
   aggregate(results, a);
   if (o.coverage) {
     std::vector<std::string> files;

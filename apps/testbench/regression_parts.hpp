@@ -44,6 +44,7 @@ struct FileResult {
   std::string trace_error;    // a --trace that wrote nothing (the window past the end)
   std::string coverage_file;  // this test's Verilator coverage counters (--coverage)
   std::string design;
+  std::string setup;          // its start/idle mix (TestSetup::describe)
   bool skipped = false;       // not run (stop_on_first_failure)
 };
 
@@ -76,7 +77,7 @@ struct Aggregate {
   std::size_t golden_checked = 0;
   std::string first_failure;
 
-  explicit Aggregate(const hls::KernelParams& kp) : coverage(kp) {}
+  Aggregate(const hls::KernelParams& kp, int G) : coverage(kp, G) {}
 };
 void aggregate(const std::vector<FileResult>& results, Aggregate& a);
 // The tests' coverage counters summed into one Verilator coverage file (same points add up).

@@ -15,6 +15,7 @@
 
 #include "apps/csim/csim_controller.hpp"
 #include "apps/testbench/regression_parts.hpp"
+#include "apps/testbench/test_setup.hpp"
 #include "uvm_lite/test.hpp"
 
 namespace mppi::tb {
@@ -34,8 +35,12 @@ class FileTest final : public uvm::Test {
       : uvm::Test(input.name, reports), o_(o), design_(design), input_(input), trace_(std::move(trace)) {}
 
   void build() override {
+    const auto& txns = input_.file.transactions;
+    const std::size_t n = o_.transactions > 0 ? std::min<std::size_t>(o_.transactions, txns.size()) : txns.size();
+    setup = test_setup(o_, name(), n);
+    reset_cycles = setup.reset_cycles;
     std::vector<std::string> args;
-    if (o_.x_seed) args = vl::x_random_args(*o_.x_seed);
+    if (setup.x_seed) args = vl::x_random_args(*setup.x_seed);
     model_ = vl::load_accel_model(vl::accel_plugin_path(design_), args);
     if (trace_) model_->trace_window(trace_->file, trace_->from, trace_->to, {o_.trace_depth, vl::mppi_accel_view()});
     clock_ = std::make_unique<AccelClock>(*model_);
@@ -43,8 +48,6 @@ class FileTest final : public uvm::Test {
     env_ = std::make_unique<AccelEnvironment>(*model_, *clock_, reports(), kp, AccelEnvironment::Config{o_.watchdog, true});
     env_->on_record = [this](const TransactionRecord& r) { done_wall[r.id] = seconds_since(run_start_); };
     const auto t0 = Clock::now();
-    const auto& txns = input_.file.transactions;
-    const std::size_t n = o_.transactions > 0 ? std::min<std::size_t>(o_.transactions, txns.size()) : txns.size();
     for (std::size_t i = 0; i < n; ++i) {
       AccelTransaction t;
       t.id = i;
@@ -52,7 +55,7 @@ class FileTest final : public uvm::Test {
       t.kp = std::make_shared<const hls::KernelParams>(kp);
       t.in = kernel_input(kp, txns[i].in);
       if (input_.golden_domain.empty() || input_.golden_domain[i]) t.golden = txns[i].out;
-      env_->submit(t, o_.gap);
+      env_->submit(t, setup.gaps[i]);
     }
     csim_seconds = seconds_since(t0);
     run_start_ = Clock::now();
@@ -73,6 +76,7 @@ class FileTest final : public uvm::Test {
   double csim_seconds = 0, sim_seconds = 0;
   std::uint64_t cycles = 0;
   bool trace_written = false;
+  TestSetup setup;
   std::string coverage_file;            // write the coverage counters here at the end
   std::map<std::uint64_t, double> done_wall;  // per transaction: its ap_done, seconds into the run
 
@@ -108,6 +112,7 @@ FileResult run_file(const RegressionOptions& o, const std::string& design, const
   r.cycles = test.cycles;
   r.csim_seconds = test.csim_seconds;
   r.sim_seconds = test.sim_seconds;
+  r.setup = test.setup.describe();
   if (test.model()) r.design = test.model()->info().design;
   if (const AccelEnvironment* env = test.environment())
     for (const auto& [id, rec] : env->records()) {
@@ -153,7 +158,7 @@ void print_progress(std::ostream& out, std::size_t done, std::size_t total, cons
                 r.name.c_str(), pass, r.records.size(), static_cast<unsigned long long>(r.cycles),
                 r.sim_seconds > 0 ? r.cycles / r.sim_seconds / 1e3 : 0.0, elapsed);
   out << line;
-  if (r.errors) out << "          first error: " << first_error(r, std::nullopt) << "\n";
+  if (r.errors) out << "          first error: " << first_error(r, std::nullopt) << " (" << r.setup << ")\n";
   if (!r.trace.empty())
     out << "          trace: " << r.trace << " (cycles " << r.trace_from << ".." << r.trace_to << "), view "
         << vl::gtkw_path(r.trace) << "\n";

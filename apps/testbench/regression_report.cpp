@@ -182,6 +182,7 @@ std::string junit(const std::vector<FileResult>& files, const vl::AccelInfo& inf
                     {"cycles", std::to_string(f.cycles)},
                     {"sim_time_ns", num(static_cast<double>(f.cycles) * 1e3 / info.clock_mhz)}};
     if (o.x_seed) s.properties.emplace_back("x_seed", std::to_string(*o.x_seed));
+    if (!f.setup.empty()) s.properties.emplace_back("start_idle_mix", f.setup);
     if (f.skipped) {
       uvm::JUnitCase c{info.design + "." + f.name, "test", 0, uvm::JUnitCase::Result::skipped,
                        "not run: --stop-on-first-failure after an earlier failure", "", "", "", {}};
