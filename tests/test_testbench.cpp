@@ -221,7 +221,7 @@ TEST(Testbench, TraceWindowNamesTheStages) {
   o.start_mix = false;  // 4 reset cycles, back to back: the window below
   o.trace = o.out + "/t1.vcd";
   o.trace_from = 430;  // the second transaction: 4 reset cycles + 421 for the first
-  o.trace_to = 860;
+  o.trace_to = 800;   // inside the run (its last ap_done is near cycle 846)
   std::ostringstream log;
   ASSERT_TRUE(tb::run_regression(o, log).pass) << log.str();
   const std::string vcd = slurp(o.trace);
@@ -233,9 +233,9 @@ TEST(Testbench, TraceWindowNamesTheStages) {
   // the falling edge half a period later; nothing before the window, nothing after it.
   EXPECT_NE(vcd.find("$timescale 1ps $end"), std::string::npos);
   EXPECT_NE(vcd.find("\n#2150000\n"), std::string::npos);  // cycle 430
-  EXPECT_NE(vcd.find("\n#4300000\n"), std::string::npos);  // cycle 860
+  EXPECT_NE(vcd.find("\n#4000000\n"), std::string::npos);  // cycle 800
   EXPECT_EQ(vcd.find("\n#2145000\n"), std::string::npos);  // cycle 429
-  EXPECT_EQ(vcd.find("\n#4305000\n"), std::string::npos);  // cycle 861
+  EXPECT_EQ(vcd.find("\n#4005000\n"), std::string::npos);  // cycle 801
   // The view beside it names the stage signals and shows phase_name as ASCII.
   const std::string view = slurp(o.out + "/t1.gtkw");
   EXPECT_NE(view.find("TOP.mppi_accel.phase_name[47:0]"), std::string::npos) << view;
