@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <set>
 #include <sstream>
 #include <string>
@@ -15,8 +16,12 @@
 
 #include "apps/csim/csim_controller.hpp"
 #include "apps/testbench/accel_environment.hpp"
+#include "apps/testbench/directed_transactions.hpp"
+#include "apps/testbench/noise_corners.hpp"
 #include "apps/testbench/random_transactions.hpp"
 #include "apps/testbench/regression.hpp"
+#include "apps/testbench/test_setup.hpp"
+#include "golden/noise.hpp"
 #include "vectors/transaction_file.hpp"
 
 using namespace mppi;
@@ -204,7 +209,7 @@ TEST(Testbench, WatchdogFailsATransactionThatTakesTooLong) {
   const tb::RegressionSummary s = tb::run_regression(o, log);
   EXPECT_FALSE(s.pass);
   EXPECT_NE(log.str().find("no ap_done within 100 cycles"), std::string::npos) << log.str();
-  EXPECT_NE(slurp(o.out + "/junit.xml").find("<failure"), std::string::npos);
+  EXPECT_NE(slurp(o.out + "/junit.xml").find("<error message=\"not completed"), std::string::npos);  // never completed
 }
 
 // A trace window of one transaction: the file holds only that window, with the FSM phase and the
@@ -213,9 +218,10 @@ TEST(Testbench, TraceWindowNamesTheStages) {
   tb::RegressionOptions o = options(kVectorsCi, temp_dir("trace"));
   o.tests = "1";
   o.transactions = 2;
+  o.start_mix = false;  // 4 reset cycles, back to back: the window below
   o.trace = o.out + "/t1.vcd";
   o.trace_from = 430;  // the second transaction: 4 reset cycles + 421 for the first
-  o.trace_to = 860;
+  o.trace_to = 800;   // inside the run (its last ap_done is near cycle 846)
   std::ostringstream log;
   ASSERT_TRUE(tb::run_regression(o, log).pass) << log.str();
   const std::string vcd = slurp(o.trace);
@@ -223,10 +229,18 @@ TEST(Testbench, TraceWindowNamesTheStages) {
   for (const char* name : {" phase_name ", " stage1_noise ", " stage2_rollout ", " stage3_weight ", " stage4_update ",
                            " ap_start ", " ap_done ", " state "})
     EXPECT_NE(vcd.find(name), std::string::npos) << name;
-  // Times are 2 * cycle: nothing before the window, nothing after it.
-  EXPECT_NE(vcd.find("\n#860\n"), std::string::npos);
-  EXPECT_EQ(vcd.find("\n#858\n"), std::string::npos);
-  EXPECT_EQ(vcd.find("\n#1722\n"), std::string::npos);
+  // Real time: cycle c's rising edge at c periods of the design's clock (200 MHz: 5000 ps),
+  // the falling edge half a period later; nothing before the window, nothing after it.
+  EXPECT_NE(vcd.find("$timescale 1ps $end"), std::string::npos);
+  EXPECT_NE(vcd.find("\n#2150000\n"), std::string::npos);  // cycle 430
+  EXPECT_NE(vcd.find("\n#4000000\n"), std::string::npos);  // cycle 800
+  EXPECT_EQ(vcd.find("\n#2145000\n"), std::string::npos);  // cycle 429
+  EXPECT_EQ(vcd.find("\n#4005000\n"), std::string::npos);  // cycle 801
+  // The view beside it names the stage signals and shows phase_name as ASCII.
+  const std::string view = slurp(o.out + "/t1.gtkw");
+  EXPECT_NE(view.find("TOP.mppi_accel.phase_name[47:0]"), std::string::npos) << view;
+  EXPECT_NE(view.find("@820\nTOP.mppi_accel.phase_name"), std::string::npos) << view;
+  EXPECT_NE(view.find("TOP.mppi_accel.stage4_update"), std::string::npos) << view;
 }
 
 // The generator: deterministic, half of it inside the golden tolerance's domain, and it reaches
@@ -247,7 +261,7 @@ TEST(Testbench, RandomTransactionsCloseTheCoverage) {
   EXPECT_TRUE(s.pass) << log.str();
   EXPECT_EQ(s.transactions, 120u);
   const std::string cov = slurp(o.out + "/coverage.txt");
-  for (const char* bin : {"at_min [-1, -1]: 0", "at_max [1, 1]: 0", "over_50pct [257, 512]: 0"})
+  for (const char* bin : {"at_min [-1]: 0", "at_max [1]: 0", "over_50pct [257, 512]: 0"})
     EXPECT_EQ(cov.find(bin), std::string::npos) << bin << " not hit:\n" << cov;
 }
 
@@ -255,7 +269,7 @@ TEST(Testbench, BadSelectionsAreErrors) {
   std::ostringstream log;
   tb::RegressionOptions o = options(kVectorsCi, temp_dir("bad"));
   o.tests = "track9_start00";
-  EXPECT_THROW(tb::run_regression(o, log), std::runtime_error);
+  EXPECT_THROW(tb::run_regression(o, log), std::invalid_argument);  // a usage error (exit 2), with a suggestion
   o.tests = "all";
   o.design = "paper";  // K=512 against the ci vectors
   EXPECT_THROW(tb::run_regression(o, log), std::runtime_error);
@@ -265,3 +279,56 @@ TEST(Testbench, BadSelectionsAreErrors) {
 }
 
 }  // namespace
+
+// The noise corners are reached by running the mixing back: fmix32 and xorshift32 inverted.
+TEST(DirectedVectors, NoiseInversesReachTheChosenStates) {
+  std::mt19937 rng(3);
+  for (int i = 0; i < 1000; ++i) {
+    const uint32_t x = rng();
+    ASSERT_EQ(tb::fmix32_inverse(noise::fmix32(x)), x);
+    uint32_t s = x;
+    noise::xorshift32(s);
+    ASSERT_EQ(tb::xorshift32_inverse(s), x);
+    const uint32_t step = rng(), k = rng() % 512, state = x | 1u;
+    ASSERT_EQ(noise::trajectory_state(tb::seed_for_state(state, step, k), step, k), state);
+  }
+  const uint32_t seed = tb::seed_for_zero_state(77, 300);
+  EXPECT_EQ(noise::trajectory_state(seed, 77, 300), noise::kZeroSeedReplacement);
+  const tb::NoiseCornerHits h = tb::noise_corner_hits(seed, 77, 512, 16);
+  ASSERT_TRUE(h.zero_state.has_value());
+  EXPECT_EQ(*h.zero_state, 300);
+}
+
+// vectors/directed/ is what the generator makes for the paper design's P and G today (so a change
+// of the design, the noise or the parameters shows here: regenerate with mppi directed).
+TEST(DirectedVectors, CommittedFilesAreCurrent) {
+  const vl::AccelInfo info = vl::load_accel_model(vl::accel_plugin_path("paper"))->info();
+  const auto tests = tb::directed_tests(profile("paper"), info.P, info.G);
+  ASSERT_EQ(tests.size(), 3u);
+  const std::string dir = std::string(MPPI_VECTORS_DIR) + "/directed/";
+  for (const auto& t : tests) {
+    EXPECT_EQ(vectors::format_transactions(t.file), slurp(dir + t.name + ".txt")) << t.name;
+    EXPECT_EQ(t.file.transactions.size(), t.reaches.size());
+  }
+  EXPECT_EQ(tb::directed_readme(tests, info.P, info.G), slurp(dir + "README.md"));
+}
+
+// The per-test start/idle mix: reproducible from the name, every kind of gap in each test.
+TEST(Testbench, StartIdleMixPerTest) {
+  tb::RegressionOptions o;
+  const tb::TestSetup a = tb::test_setup(o, "track1_start00", 20), b = tb::test_setup(o, "track1_start00", 20);
+  EXPECT_EQ(a.gaps, b.gaps);
+  EXPECT_EQ(a.x_seed, b.x_seed);
+  ASSERT_TRUE(a.x_seed.has_value());
+  EXPECT_GE(a.reset_cycles, 1u);
+  EXPECT_LE(a.reset_cycles, 16u);
+  EXPECT_EQ(std::count(a.gaps.begin(), a.gaps.end(), 0u), 8);
+  EXPECT_EQ(std::count(a.gaps.begin(), a.gaps.end(), 1u), 4);
+  EXPECT_NE(tb::test_setup(o, "track1_start01", 20).x_seed, a.x_seed);
+  o.start_mix = false;
+  o.gap = 3;
+  const tb::TestSetup c = tb::test_setup(o, "track1_start00", 5);
+  EXPECT_EQ(c.gaps, std::vector<unsigned>(5, 3u));
+  EXPECT_FALSE(c.x_seed.has_value());
+  EXPECT_EQ(c.reset_cycles, 4u);
+}
