@@ -62,21 +62,26 @@ timing() {  # timing NAME TOP FILES...: the row of ci/synth/sta.sh (tab-separate
   WRAP=$([ "$name" = mppi_accel ] && echo 0 || echo 1) PERIOD_PS=$period_ps ci/synth/sta.sh "$OUT/sta_$name" "$@" >&2
   cat "$OUT/sta_$name/row.tsv"
 }
+model_ns() {  # the generator's predicted register-to-register arrival of a datapath (schedule.json)
+  python3 -c "import json, sys; d = json.load(open(sys.argv[1]))['datapaths']; print(d[sys.argv[2]]['predicted_arrival_ns'] if sys.argv[2] in d else 0)" \
+    "$OUT/rtl/schedule.json" "$1"
+}
 row() {  # row NAME AREA... [TIMING...]: one table line
   local name=$1 lut=$2 ff=$3 dsp=$4 b36=$5 b18=$6 secs=$7
   if [ "$TIMING" = 1 ]; then
     IFS=$'\t' read -r _ ps start end luts muxf carry dsps tsecs <<< "$8"
     awk -v n="$name" -v l="$lut" -v f="$ff" -v d="$dsp" -v b="$b36" -v h="$b18" -v ps="$ps" -v s="$start" -v e="$end" \
-        -v lv="$luts LUT + $muxf MUXF + $carry CARRY4 + $dsps DSP" -v sec="$(( secs + tsecs ))" 'BEGIN {
-      printf "| %-10s | %7d | %7d | %4d | %3d+%-3d | %6.3f | %6.1f | %-34s | %s -> %s |\n", n, l, f, d, b, h, ps / 1000, 1e6 / ps, lv, s, e }'
+        -v lv="$luts LUT + $muxf MUXF + $carry CARRY4 + $dsps DSP" -v model="$(model_ns "$name")" 'BEGIN {
+      m = model > 0 ? sprintf("%.3f (%+.0f%%)", model, 100 * (model - ps / 1000) / (ps / 1000)) : "-"
+      printf "| %-10s | %7d | %7d | %4d | %3d+%-3d | %6.3f | %6.1f | %-14s | %-32s | %s -> %s |\n", n, l, f, d, b, h, ps / 1000, 1e6 / ps, m, lv, s, e }'
   else
     printf "| %-10s | %7d | %7d | %4d | %3d+%-3d | %5d |\n" "$name" "$lut" "$ff" "$dsp" "$b36" "$b18" "$secs"
   fi
 }
 header() {
   if [ "$TIMING" = 1 ]; then
-    echo "| module     |     LUT |      FF |  DSP | BRAM36+18 | path ns | f_max MHz | worst path: cells | start -> end register |"
-    echo "|------------|---------|---------|------|-----------|---------|-----------|-------------------|-----------------------|"
+    echo "| module     |     LUT |      FF |  DSP | BRAM36+18 | STA path ns | f_max MHz | model ns (vs STA) | worst path: cells | start -> end register |"
+    echo "|------------|---------|---------|------|-----------|-------------|-----------|-------------------|-------------------|-----------------------|"
   else
     echo "| module     |     LUT |      FF |  DSP | BRAM36+18 | seconds |"
     echo "|------------|---------|---------|------|-----------|---------|"

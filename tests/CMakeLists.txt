@@ -78,21 +78,18 @@ foreach(m IN LISTS MPPI_RTL_DATAPATHS)
   mppi_rtl_lint(${m}_4ns ${m} ${MPPI_DATAPATHS_DIR_4NS}/${m}.v)
 endforeach()
 
-# Open static timing (ci/synth/sta.sh: Yosys synth_xilinx xc7 + sta): each module as generated
-# for the 5 ns design meets 5 ns. Slow (a minute to a few per module): label timing.
+# Open static timing (ci/synth/sta.sh: Yosys synth_xilinx xc7 + sta): a module as generated for
+# the 5 ns design meets 5 ns. Here the two that synthesise in a minute or two (seed, weight); all
+# of them and the tail in the nightly (ci/synth.sh --timing --check: noise and rollout take 5 to
+# 20 minutes each on this machine).
 find_program(MPPI_YOSYS_EXE yosys)
 if(MPPI_YOSYS_EXE)
-  foreach(m IN LISTS MPPI_RTL_DATAPATHS)
+  foreach(m IN ITEMS seed weight)
     add_test(NAME Timing.${m}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/timing/meets_period.sh ${PROJECT_SOURCE_DIR}
                      ${MPPI_DATAPATHS_DIR}/${m}.v 5 ${CMAKE_CURRENT_BINARY_DIR}/timing/${m})
     set_tests_properties(Timing.${m} PROPERTIES LABELS timing TIMEOUT 1200)
   endforeach()
-  # The tail (stage 4) is generated with the accelerator: the paper design's.
-  add_test(NAME Timing.tail
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/timing/meets_period.sh ${PROJECT_SOURCE_DIR}
-                   ${CMAKE_BINARY_DIR}/rtl/accel_paper/tail.v 5 ${CMAKE_CURRENT_BINARY_DIR}/timing/tail)
-  set_tests_properties(Timing.tail PROPERTIES LABELS timing TIMEOUT 1200)
 endif()
 
 # verilate() runs Verilator at configure time, so the Verilated test is a project of its own

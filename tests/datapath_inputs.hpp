@@ -34,6 +34,14 @@ struct Case {
 
 inline constexpr std::size_t kRandom = 100000;
 
+// The kernel's parameters with the default (paper) formats.
+inline hls::KernelParams paper() {
+  hls::KernelParams kp;
+  kp.fmt = hls::make_formats({});
+  kp.validate();
+  return kp;
+}
+
 // ---- Input generation -------------------------------------------------------------------------
 
 struct Gen {

@@ -27,16 +27,10 @@
 
 using namespace mppi;
 using rtl::i128;
+using test_inputs::paper;
 using test_inputs::Case;
 
 namespace {
-
-hls::KernelParams paper() {
-  hls::KernelParams kp;
-  kp.fmt = hls::make_formats({});
-  kp.validate();
-  return kp;
-}
 
 i128 sign_extended(uint64_t bits, int width, bool is_signed) {
   const i128 v = static_cast<i128>(bits);

@@ -22,15 +22,9 @@
 
 using namespace mppi;
 using rtl::i128;
+using test_inputs::paper;
 
 namespace {
-
-hls::KernelParams paper() {
-  hls::KernelParams kp;
-  kp.fmt = hls::make_formats({});
-  kp.validate();
-  return kp;
-}
 
 std::string joined(const std::vector<std::string>& v) {
   std::string s;

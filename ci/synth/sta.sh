@@ -25,7 +25,7 @@ fi
 # Synthesis, then timing on the written netlist with the cell library's timing arcs (read
 # after synthesis: synth_xilinx's own cell models carry no specify blocks).
 synth="$read_files synth_xilinx -family xc7 -flatten -noiopad -noclkbuf -top $synth_top; write_json $out/synth.json"
-timing="read_verilog -lib -specify +/xilinx/cells_sim.v; read_json $out/cut.json; sta; write_json $out/sta.json"
+timing="read_verilog -lib -specify +/xilinx/cells_sim.v; read_json $out/cut.json; sta; proc; write_json $out/sta.json"
 ulimit -v "${MEMLIMIT_KB:-8000000}"
 start=$(date +%s)
 if ! yosys -q -l "$out/synth.log" -p "$synth" >/dev/null 2>&1; then

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "rtl_gen/ir/bit_demand.hpp"
+#include "rtl_gen/ir/node_plan.hpp"
 #include "rtl_gen/codegen/verilog_text.hpp"
 #include "rtl_gen/passes/rewrite.hpp"
 
@@ -95,6 +96,21 @@ class ModuleWriter {
     return ref(o, read_distance(g_, user.id, o, s_.latency));
   }
 
+  // A sign test reads `id`'s top bit and its other users fewer than the bits below it.
+  bool sign_bit_skips_bits(int id, int width) const {
+    bool sign_test = false;
+    int others = 0;
+    for (int u : users_[static_cast<std::size_t>(id)]) {
+      const Node& un = g_.node(u);
+      for (std::size_t j = 0; j < un.operands.size(); ++j) {
+        if (un.operands[j] != id) continue;
+        if (is_sign_test(g_, u)) sign_test = true;
+        else others = std::max(others, operand_demand(g_, u, j, demand_[static_cast<std::size_t>(u)]));
+      }
+    }
+    return sign_test && others < width - 1;
+  }
+
   static std::string comment(const Node& n, int width) {
     std::string c = "// stage " + std::to_string(n.stage) + ", " + to_string(n.op) + ", " + n.fmt.str();
     if (width != n.fmt.w) c += ", low " + std::to_string(width) + " bits";
@@ -118,8 +134,10 @@ class ModuleWriter {
     const verilog::NodeCode code = n.op == Op::kInput ? verilog::NodeCode{"", n.fmt.is_signed ? "$signed(" + port + ")" : port}
                                                       : verilog::node_code(g_, n.id, width, ops, wire);
     // An input port whose high bits nothing reads: the port is read whole here, so only this
-    // wire's unread bits need the waiver.
-    const bool waiver = n.op == Op::kInput && demand_[static_cast<std::size_t>(n.id)] < n.fmt.w;
+    // wire's unread bits need the waiver; so do the middle bits of a value whose top bit only a
+    // sign test reads (bit demand counts low bits).
+    const bool waiver = (n.op == Op::kInput && demand_[static_cast<std::size_t>(n.id)] < n.fmt.w) ||
+                        sign_bit_skips_bits(n.id, width);
     if (waiver) {
       out_ += "  /* verilator lint_off UNUSEDSIGNAL */\n";
       ++waivers_;

@@ -33,7 +33,11 @@ int operand_demand(const Graph& g, int user, std::size_t operand_index, int user
       return clamp_bits(k + p.shift, full);  // floor shift reads k bits above the dropped ones
     }
     case Op::kLt:
-    case Op::kLe: return known_compare(g, user) ? 0 : full;
+    case Op::kLe:
+      if (known_compare(g, user)) return 0;
+      // A sign test reads its signed operand's top bit, never the zero it is compared with.
+      if (is_sign_test(g, user)) return g.node(u.operands[operand_index]).op == Op::kConst ? 0 : full;
+      return full;
     default: return full;  // min, max, outputs: the whole value
   }
 }

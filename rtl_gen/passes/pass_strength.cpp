@@ -31,15 +31,6 @@ std::vector<Digit> naf(i128 c) {
   return {d.rbegin(), d.rend()};
 }
 
-// Users that depend on the value alone, not on the operand's format.
-bool value_only_users(const Graph& g, const std::vector<int>& users) {
-  for (int u : users) {
-    const Op op = g.node(u).op;
-    if (op != Op::kResize && op != Op::kLt && op != Op::kLe) return false;
-  }
-  return !users.empty();
-}
-
 // The order of the terms: the first positive digit starts the sum (so no negation is needed
 // unless every digit is negative), the rest follow most significant first.
 std::vector<Digit> ordered(std::vector<Digit> d) {

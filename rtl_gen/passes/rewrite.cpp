@@ -33,4 +33,12 @@ std::vector<std::vector<int>> user_lists(const Graph& g) {
   return users;
 }
 
+bool value_only_users(const Graph& g, const std::vector<int>& users) {
+  for (int u : users) {
+    const Op op = g.node(u).op;
+    if (op != Op::kResize && op != Op::kLt && op != Op::kLe) return false;
+  }
+  return !users.empty();
+}
+
 }  // namespace mppi::rtl

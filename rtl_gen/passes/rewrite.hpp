@@ -31,4 +31,8 @@ class Rewriter {
 // The users of every node, by id.
 std::vector<std::vector<int>> user_lists(const Graph& g);
 
+// Users that depend on the value alone, not on the operand's format (resize, lt, le): a node
+// only they read may be rebuilt in a wider exact format.
+bool value_only_users(const Graph& g, const std::vector<int>& users);
+
 }  // namespace mppi::rtl

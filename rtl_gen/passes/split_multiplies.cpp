@@ -11,14 +11,6 @@
 namespace mppi::rtl {
 namespace {
 
-bool value_only_users(const Graph& g, const std::vector<int>& users) {
-  for (int u : users) {
-    const Op op = g.node(u).op;
-    if (op != Op::kResize && op != Op::kLt && op != Op::kLe) return false;
-  }
-  return !users.empty();
-}
-
 // One piece of an operand: bits [offset, offset + width) of its raw value, the top piece
 // carrying the sign. A constant's pieces are constants (zero pieces are left out).
 struct Piece {

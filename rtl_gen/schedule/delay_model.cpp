@@ -38,6 +38,22 @@ double compare_ns(const Graph& g, int a, int b, const DelayModel& m) {
   return comparator_ns(w, m);
 }
 
+// Every user of node `id`, looking through wiring (resizes that only truncate or wrap, scale_pow2,
+// constant shifts), is a multiply: Yosys then packs the register after the product into those
+// DSPs' input registers (AREG / BREG), not into the producing DSP's MREG.
+bool feeds_only_multiplies(const Graph& g, int id) {
+  bool any = false;
+  for (const Node& u : g.nodes()) {
+    if (std::find(u.operands.begin(), u.operands.end(), id) == u.operands.end()) continue;
+    const bool wiring = u.op == Op::kScalePow2 || u.op == Op::kShl || u.op == Op::kShr ||
+                        (u.op == Op::kResize && !plan_resize(g, u.id).round_bit && !plan_resize(g, u.id).saturates());
+    if (u.op == Op::kMul) any = true;
+    else if (!wiring || !feeds_only_multiplies(g, u.id)) return false;
+    else any = true;
+  }
+  return any;
+}
+
 }  // namespace
 
 double stage_budget_ns(double period_ns, const DelayModel& m) { return period_ns - m.clock_to_q_ns - m.setup_ns; }
@@ -116,7 +132,8 @@ double own_delay_ns(const Graph& g, int id, const DelayModel& m, const std::vect
     case Op::kMax: return compare_ns(g, n.operands[0], n.operands[1], m) + m.minmax_mux_ns;
     case Op::kMul: {
       const int tiles = mul_tiling(g, id, m).tiles();
-      return tiles == 1 ? m.dsp_setup_ns : m.dsp_comb_ns + m.dsp_cascade_ns * (tiles - 1);
+      if (tiles > 1) return m.dsp_comb_ns + m.dsp_cascade_ns * (tiles - 1);
+      return feeds_only_multiplies(g, id) ? m.dsp_comb_ns + m.dsp_b_setup_ns : m.dsp_setup_ns;
     }
     case Op::kResize: {
       const ResizePlan p = plan_resize(g, id);

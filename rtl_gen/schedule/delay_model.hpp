@@ -16,6 +16,7 @@
 //           saturation that can happen                           + comparator + saturate_mux
 //   mul, one DSP tile: ends its stage in the DSP's multiplier    dsp_setup (operand -> MREG);
 //           register; its users start dsp_out after the clock     its users at dsp_out
+//           (read only by multiplies: in their BREG instead      dsp_comb + dsp_b_setup)
 //   mul, several tiles (not split: split_multiplies.hpp)         dsp_comb + dsp_cascade (tiles-1)
 //   a value read 3 or more stages after its own                  starts srl_out late (SRL16E)
 //
@@ -45,6 +46,9 @@ struct DelayModel {
   double saturate_mux_ns = 0.40;  // the select of a saturating resize
   double dsp_setup_ns = 1.416;    // DSP48E1 A input -> multiplier register (MREG) setup
   double dsp_out_ns = 1.368;      // MREG -> P output, beyond a flip-flop's clock-to-Q
+  double dsp_b_setup_ns = 0.324;  // a product that only multiplies read: its register becomes
+                                  // their BREG, so the producing DSP is combinational (A -> P,
+                                  // dsp_comb_ns) and ends on that setup
   double srl_out_ns = 1.169;      // SRL16E clock-to-Q (1.472) beyond a flip-flop's: Yosys makes
   int srl_min_distance = 3;       // a delay line of 3 or more registers a LUT shift register
   double dsp_comb_ns = 2.823;     // a product through an unregistered DSP (A -> P)
