@@ -23,11 +23,22 @@ add_library(mppi_rtl_gen
   schedule/schedule.cpp
   schedule/schedule_dump.cpp
   schedule/latency_model.cpp
+  codegen/vast.cpp
   codegen/bit_demand.cpp
   codegen/verilog_text.cpp
   codegen/verilog_emitter.cpp
   codegen/verilator_ports.cpp
   codegen/emit_datapaths.cpp
+  codegen/accel_layout.cpp
+  codegen/accel_blocks.cpp
+  codegen/accel_ports.cpp
+  codegen/accel_load.cpp
+  codegen/accel_rollout.cpp
+  codegen/accel_lanes.cpp
+  codegen/accel_minimum.cpp
+  codegen/accel_weighting.cpp
+  codegen/accel_tail.cpp
+  codegen/accel_fsm.cpp
   codegen/accelerator.cpp
 )
 target_include_directories(mppi_rtl_gen PUBLIC ${PROJECT_SOURCE_DIR})

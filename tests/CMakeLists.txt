@@ -55,6 +55,8 @@ endforeach()
 # MPPI_DATAPATHS_DIR in the build tree): schedules; lint where any output at all fails the test;
 # the Verilated modules against the C simulation.
 mppi_test(test_rtl_schedule SOURCES test_rtl_schedule.cpp LIBS mppi_rtl_gen)
+# The Verilog syntax tree (rtl_gen/codegen/vast.hpp) and the emitter's text of a hand-built graph.
+mppi_test(test_rtl_vast SOURCES test_rtl_vast.cpp LIBS mppi_rtl_gen)
 
 find_program(MPPI_VERILATOR_EXE verilator)
 find_program(MPPI_IVERILOG_EXE iverilog)

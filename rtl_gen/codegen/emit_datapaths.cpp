@@ -52,19 +52,27 @@ DatapathBuild build_datapath(const std::string& name, const hls::KernelParams& k
   return b;
 }
 
-std::vector<EmittedDatapath> emit_datapaths(const hls::KernelParams& kp, const std::filesystem::path& out_dir, double period_ns,
-                                            const std::string& model_suffix) {
-  std::filesystem::create_directories(out_dir);
+std::vector<EmittedDatapath> build_datapaths(const hls::KernelParams& kp, double period_ns) {
   std::vector<EmittedDatapath> all;
+  for (const std::string& name : datapath_names()) {
+    EmittedDatapath e{build_datapath(name, kp, period_ns), {}};
+    e.emitted = emit_verilog(e.build.graph, e.build.schedule, {name, description(name)});
+    all.push_back(std::move(e));
+  }
+  return all;
+}
+
+void write_datapaths(const std::vector<EmittedDatapath>& all, const std::filesystem::path& out_dir, double period_ns,
+                     const std::string& model_suffix) {
+  std::filesystem::create_directories(out_dir);
   std::string text;
   nlohmann::json js;
   js["clock_period_ns"] = period_ns;
   js["delay_model"] = "rtl_gen/delay_model.hpp: UltraScale+ (xczu9eg, -2) estimates, not calibrated";
-  for (const std::string& name : datapath_names()) {
-    EmittedDatapath e{build_datapath(name, kp, period_ns), {}};
+  for (const EmittedDatapath& e : all) {
+    const std::string& name = e.build.name;
     const Graph& g = e.build.graph;
     const Schedule& s = e.build.schedule;
-    e.emitted = emit_verilog(g, s, {name, description(name)});
     write_if_changed(out_dir / (name + ".v"), e.emitted.verilog);
     write_if_changed(out_dir / (name + model_suffix + "_ports.h"), emit_verilator_ports(g, s, name, model_suffix));
     text += "#### " + name + "\n" + dump_schedule(g, s) + "\n";
@@ -94,10 +102,15 @@ std::vector<EmittedDatapath> emit_datapaths(const hls::KernelParams& kp, const s
     }
     d["nodes_per_stage"] = per_stage;
     js["datapaths"][name] = d;
-    all.push_back(std::move(e));
   }
   write_if_changed(out_dir / "schedule.txt", text);
   write_if_changed(out_dir / "schedule.json", js.dump(2) + "\n");
+}
+
+std::vector<EmittedDatapath> emit_datapaths(const hls::KernelParams& kp, const std::filesystem::path& out_dir, double period_ns,
+                                            const std::string& model_suffix) {
+  std::vector<EmittedDatapath> all = build_datapaths(kp, period_ns);
+  write_datapaths(all, out_dir, period_ns, model_suffix);
   return all;
 }
 

@@ -36,10 +36,17 @@ struct EmittedDatapath {
   EmitResult emitted;
 };
 
+// Every datapath of datapath_names(), built and emitted (the trees and their text), nothing written.
+std::vector<EmittedDatapath> build_datapaths(const hls::KernelParams& kp, double period_ns);
+
 // Writes <name>.v and <name><suffix>_ports.h (verilator_ports.hpp) for every datapath,
 // schedule.txt (dump_schedule of each) and schedule.json (per datapath: nodes, stages, latency,
 // register bits) into out_dir, each only if its content changed (so that dependent builds stay
 // up to date without rebuilding).
+void write_datapaths(const std::vector<EmittedDatapath>& all, const std::filesystem::path& out_dir, double period_ns,
+                     const std::string& model_suffix = "");
+
+// build_datapaths, then write_datapaths.
 std::vector<EmittedDatapath> emit_datapaths(const hls::KernelParams& kp, const std::filesystem::path& out_dir,
                                             double period_ns, const std::string& model_suffix = "");
 

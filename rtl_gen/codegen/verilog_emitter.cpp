@@ -21,6 +21,16 @@ struct DelayLine {
   int length() const { return static_cast<int>(widths.size()) - 1; }
 };
 
+// Comment items from text lines "// ..." or "//".
+void comment_lines(std::vector<vast::Item>& items, const std::string& text) {
+  std::size_t start = 0;
+  for (std::size_t p = text.find('\n'); p != std::string::npos; p = text.find('\n', start)) {
+    const std::string line = text.substr(start, p - start);
+    items.push_back(vast::comment(line.size() > 3 ? line.substr(3) : ""));
+    start = p + 1;
+  }
+}
+
 class ModuleWriter {
  public:
   ModuleWriter(const Graph& g, const Schedule& s, const EmitOptions& opt)
@@ -36,22 +46,27 @@ class ModuleWriter {
 
   EmitResult write() {
     EmitResult r;
-    header();
-    ports();
+    r.module.name = opt_.module_name;
+    header(r.module);
+    ports(r.module);
     valid_pipeline();
     for (int st = 0; st < s_.latency; ++st) {
-      out_ += "\n  // ---- stage " + std::to_string(st) + " ----\n";
+      items_.push_back(vast::blank());
+      items_.push_back(vast::comment("---- stage " + std::to_string(st) + " ----"));
       for (const Node& n : g_.nodes())
         if (n.stage == st && n.op != Op::kOutput) node_line(n, r);
       registers_after(st, r);
     }
-    out_ += "\n  // ---- outputs (registered) ----\n";
+    items_.push_back(vast::blank());
+    items_.push_back(vast::comment("---- outputs (registered) ----"));
     for (int id : g_.outputs()) {
       const Node& n = g_.node(id);
-      out_ += "  assign " + port_name(n, opt_.module_name) + " = " + verilog::cast(operand_ref(n, 0), n.fmt.w) + ";  // output, " + n.fmt.str() + "\n";
+      items_.push_back(vast::continuous(vast::ref(port_name(n, opt_.module_name)), verilog::cast(operand_ref(n, 0), n.fmt.w))
+                           .with_comment("output, " + n.fmt.str()));
     }
-    out_ += "endmodule\n\n`default_nettype wire\n";
-    r.verilog = std::move(out_);
+    r.module.items = std::move(items_);
+    r.module.postamble = {vast::blank(), vast::directive("`default_nettype wire")};
+    r.verilog = vast::print(r.module);
     r.lint_waivers = waivers_;
     return r;
   }
@@ -96,7 +111,7 @@ class ModuleWriter {
   }
 
   static std::string comment(const Node& n, int width) {
-    std::string c = "// stage " + std::to_string(n.stage) + ", " + to_string(n.op) + ", " + n.fmt.str();
+    std::string c = "stage " + std::to_string(n.stage) + ", " + to_string(n.op) + ", " + n.fmt.str();
     if (width != n.fmt.w) c += ", low " + std::to_string(width) + " bits";
     return c;
   }
@@ -105,95 +120,107 @@ class ModuleWriter {
     const std::string wire = g_.wire_name(n.id);
     const int width = lines_[static_cast<std::size_t>(n.id)].widths[0];
     if (width == 0) {
-      out_ += "  // " + wire + ": not emitted, no output reads it (" + comment(n, n.fmt.w).substr(3) + ")\n";
+      items_.push_back(vast::comment(wire + ": not emitted, no output reads it (" + comment(n, n.fmt.w) + ")"));
       ++r.not_emitted;
       return;
     }
     std::vector<Ref> ops;
     for (std::size_t j = 0; j < n.operands.size(); ++j) {
       // An operand none of whose bits are read is not declared: give its expression a dummy.
-      ops.push_back(read_bits(n.id, j) > 0 ? operand_ref(n, j) : Ref{"1'b0", 1, false});
+      ops.push_back(read_bits(n.id, j) > 0 ? operand_ref(n, j) : Ref{"", 1, false, true});
     }
     const std::string port = port_name(n, opt_.module_name);
-    const verilog::NodeCode code = n.op == Op::kInput ? verilog::NodeCode{"", n.fmt.is_signed ? "$signed(" + port + ")" : port}
-                                                      : verilog::node_code(g_, n.id, width, ops, wire);
+    verilog::NodeCode code = n.op == Op::kInput
+                                 ? verilog::NodeCode{std::nullopt, n.fmt.is_signed ? vast::signed_(vast::ref(port)) : vast::ref(port)}
+                                 : verilog::node_code(g_, n.id, width, ops, wire);
     // An input port whose high bits nothing reads: the port is read whole here, so only this
     // wire's unread bits need the waiver.
     const bool waiver = n.op == Op::kInput && demand_[static_cast<std::size_t>(n.id)] < n.fmt.w;
     if (waiver) {
-      out_ += "  /* verilator lint_off UNUSEDSIGNAL */\n";
+      items_.push_back(vast::pragma("verilator lint_off UNUSEDSIGNAL"));
       ++waivers_;
     }
-    if (!code.helper.empty()) out_ += "  " + code.helper + "  // stage " + std::to_string(n.stage) + ", rounded value\n";
-    out_ += "  wire " + verilog::range(width, n.fmt.is_signed && width == n.fmt.w) + wire + " = " + code.expr + ";  " +
-            comment(n, width) + "\n";
-    if (waiver) out_ += "  /* verilator lint_on UNUSEDSIGNAL */\n";
+    if (code.helper) {
+      items_.push_back(std::move(*code.helper)
+                           .with_comment("stage " + std::to_string(n.stage) + ", rounded value")
+                           .with_mark({"rounded", wire + "_v", "", n.stage}));
+    }
+    items_.push_back(verilog::declaration(vast::NetKind::kWire, wire, width, n.fmt.is_signed && width == n.fmt.w, std::move(code.expr))
+                         .with_comment(comment(n, width))
+                         .with_mark({"node", wire, to_string(n.op), n.stage}));
+    if (waiver) items_.push_back(vast::pragma("verilator lint_on UNUSEDSIGNAL"));
     ++r.wires;
   }
 
   // The registers at the end of stage st: register d of a value from stage p when p + d - 1 == st.
   void registers_after(int st, EmitResult& r) {
-    std::string decls, body;
+    std::vector<vast::Item> decls;
+    std::vector<vast::Stmt> body;
     for (const Node& n : g_.nodes()) {
       const DelayLine& line = lines_[static_cast<std::size_t>(n.id)];
       const int d = st - n.stage + 1;
       if (n.op == Op::kConst || d < 1 || d > line.length()) continue;
       const Ref reg = ref(n.id, d), prev = ref(n.id, d - 1);
-      decls += "  reg " + verilog::range(reg.width, reg.is_signed) + reg.name + ";\n";
-      body += "    " + reg.name + " <= " + verilog::cast(prev, reg.width) + ";\n";
+      decls.push_back(verilog::declaration(vast::NetKind::kReg, reg.name, reg.width, reg.is_signed));
+      body.push_back(vast::assign(vast::ref(reg.name), verilog::cast(prev, reg.width)).with_mark({"register", g_.wire_name(n.id), "", d}));
       r.register_bits += reg.width;
     }
     if (decls.empty()) return;
-    out_ += "  // registers: stage " + std::to_string(st) + " -> " + std::to_string(st + 1) + "\n" + decls;
-    out_ += "  always @(posedge clk) begin\n" + body + "  end\n";
+    items_.push_back(vast::comment("registers: stage " + std::to_string(st) + " -> " + std::to_string(st + 1)));
+    for (auto& d : decls) items_.push_back(std::move(d));
+    items_.push_back(vast::always_ff("clk", {vast::block(std::move(body))}));
   }
 
-  void header() {
+  void header(vast::Module& m) const {
     char buf[512];
-    const std::string& m = opt_.module_name;
-    out_ += "// " + m + ": " + opt_.description + "\n";
-    out_ += "// Generated by rtl_gen (mppi-rtl-gen-datapaths); do not edit.\n//\n";
+    const std::string& name = opt_.module_name;
+    std::string text = "// " + name + ": " + opt_.description + "\n";
+    text += "// Generated by rtl_gen (mppi-rtl-gen-datapaths); do not edit.\n//\n";
     std::snprintf(buf, sizeof buf,
                   "// %zu IR nodes in %d stages: latency %d cycles, II = 1, clock period %.3f ns\n"
                   "// (longest chained path %.3f ns by the UltraScale+ -2 delay model, rtl_gen/delay_model.hpp).\n",
                   g_.size(), s_.stages, s_.latency, s_.period_ns, s_.critical_ns);
-    out_ += buf;
-    out_ += "// out_valid and the outputs follow in_valid and its inputs by " + std::to_string(s_.latency) +
+    text += buf;
+    text += "// out_valid and the outputs follow in_valid and its inputs by " + std::to_string(s_.latency) +
             " cycles. rst (synchronous,\n// active high) clears the valid pipeline only; the data registers have no "
             "reset and no enable.\n//\n// Ports: raw bits of hls fixed-point formats, sW.F (two's complement) or uW.F "
             "(unsigned),\n// W bits with F fraction bits.\n";
     for (const std::vector<int>* side : {&g_.inputs(), &g_.outputs()}) {
       for (int id : *side) {
         const Node& n = g_.node(id);
-        const std::string port = port_name(n, opt_.module_name);
+        const std::string port = port_name(n, name);
         std::snprintf(buf, sizeof buf, "//   %s %-12s %s%s\n", n.op == Op::kInput ? "in " : "out", port.c_str(), n.fmt.str().c_str(),
                       port == n.port ? "" : (" (the datapath's '" + n.port + "': a port may not share the module's name)").c_str());
-        out_ += buf;
+        text += buf;
       }
     }
-    out_ += "\n`default_nettype none\n\n";
+    comment_lines(m.preamble, text);
+    m.preamble.push_back(vast::blank());
+    m.preamble.push_back(vast::directive("`default_nettype none"));
+    m.preamble.push_back(vast::blank());
   }
 
-  void ports() {
-    std::vector<std::string> p = {"input wire clk", "input wire rst", "input wire in_valid"};
-    const std::string& m = opt_.module_name;
-    for (int id : g_.inputs()) p.push_back("input wire " + verilog::range(g_.node(id).fmt.w, false) + port_name(g_.node(id), m));
-    p.push_back("output wire out_valid");
-    for (int id : g_.outputs()) p.push_back("output wire " + verilog::range(g_.node(id).fmt.w, false) + port_name(g_.node(id), m));
-    out_ += "module " + opt_.module_name + " (\n";
-    for (std::size_t i = 0; i < p.size(); ++i) out_ += "  " + p[i] + (i + 1 < p.size() ? ",\n" : "\n");
-    out_ += ");\n";
+  void ports(vast::Module& m) const {
+    const auto port = [](vast::Direction dir, int width, std::string name) {
+      return vast::Port{dir, vast::NetKind::kWire, verilog::port_range(width), std::move(name), {}};
+    };
+    m.ports = {port(vast::Direction::kInput, 1, "clk"), port(vast::Direction::kInput, 1, "rst"),
+               port(vast::Direction::kInput, 1, "in_valid")};
+    for (int id : g_.inputs()) m.ports.push_back(port(vast::Direction::kInput, g_.node(id).fmt.w, port_name(g_.node(id), m.name)));
+    m.ports.push_back(port(vast::Direction::kOutput, 1, "out_valid"));
+    for (int id : g_.outputs()) m.ports.push_back(port(vast::Direction::kOutput, g_.node(id).fmt.w, port_name(g_.node(id), m.name)));
   }
 
   void valid_pipeline() {
     const int l = s_.latency;
-    const std::string ls = std::to_string(l);
-    out_ += "\n  // The valid bit of the values in register stage k is valid_d[k].\n";
-    out_ += "  reg [" + ls + ":1] valid_d;\n";
-    out_ += "  always @(posedge clk) begin\n";
-    out_ += "    if (rst) valid_d <= " + verilog::literal(0, l, false) + ";\n";
-    out_ += l == 1 ? "    else valid_d <= in_valid;\n" : "    else valid_d <= {valid_d[" + std::to_string(l - 1) + ":1], in_valid};\n";
-    out_ += "  end\n  assign out_valid = valid_d[" + ls + "];\n";
+    items_.push_back(vast::blank());
+    items_.push_back(vast::comment("The valid bit of the values in register stage k is valid_d[k]."));
+    items_.push_back(vast::reg("valid_d", vast::Range{l, 1}));
+    const vast::Expr shifted = l == 1 ? vast::ref("in_valid") : vast::concat({vast::slice(vast::ref("valid_d"), l - 1, 1), vast::ref("in_valid")});
+    items_.push_back(vast::always_ff(
+        "clk", {vast::block({vast::if_(vast::ref("rst"), {vast::assign(vast::ref("valid_d"), verilog::literal(0, l, false))},
+                                      {vast::assign(vast::ref("valid_d"), shifted)})})}));
+    items_.push_back(vast::continuous(vast::ref("out_valid"), vast::index(vast::ref("valid_d"), l)).with_mark({"valid", "out_valid", "", l}));
   }
 
   const Graph& g_;
@@ -202,7 +229,7 @@ class ModuleWriter {
   std::vector<int> demand_;
   std::vector<std::vector<int>> users_;
   std::vector<DelayLine> lines_;
-  std::string out_;
+  std::vector<vast::Item> items_;
   std::size_t waivers_ = 0;
 };
 

@@ -1,4 +1,5 @@
-// Codegen: one Verilog module per scheduled datapath graph (schedule.hpp), II = 1, fixed latency.
+// Codegen: one Verilog module per scheduled datapath graph (schedule.hpp), II = 1, fixed latency,
+// built as a syntax tree (vast.hpp) and printed.
 //
 //   module <name>(input wire clk, input wire rst, input wire in_valid, input wire [W-1:0] <in>...,
 //                 output wire out_valid, output wire [W-1:0] <out>...);
@@ -14,6 +15,7 @@
 #include <cstdint>
 #include <string>
 
+#include "rtl_gen/codegen/vast.hpp"
 #include "rtl_gen/ir/ir.hpp"
 #include "rtl_gen/schedule/schedule.hpp"
 
@@ -25,7 +27,11 @@ struct EmitOptions {
 };
 
 struct EmitResult {
-  std::string verilog;
+  // The tree: every node's wire a declaration marked {"node", wire, op, stage} (a resize's
+  // rounded value {"rounded", <wire>_v}), each register copy a statement marked {"register",
+  // value, "", distance}, the valid output an assign marked {"valid", "out_valid"}.
+  vast::Module module;
+  std::string verilog;  // print(module)
   int64_t register_bits = 0;     // data registers as emitted: delay lines keep the bits read
   std::size_t wires = 0;         // nodes emitted
   std::size_t not_emitted = 0;   // nodes no output reads a bit of (bit_demand.hpp)

@@ -12,51 +12,43 @@
 namespace mppi::rtl::verilog {
 namespace {
 
-std::string hex(u128 v) {
-  static const char digits[] = "0123456789abcdef";
-  std::string s;
-  do {
-    s.insert(s.begin(), digits[static_cast<int>(v & 15)]);
-    v >>= 4;
-  } while (v != 0);
-  return s;
-}
+using vast::Expr;
 
-std::string paren(const std::string& s) { return "(" + s + ")"; }
+Expr shift_left(Expr e, int s) { return vast::paren(vast::binary(std::move(e), "<<", vast::number(s))); }
 
 // r's bits shifted left by s within `width` bits.
-std::string shifted(const Ref& r, int width, int s) {
-  const std::string e = cast(r, width);
-  return s == 0 ? e : paren(e + " << " + std::to_string(s));
+Expr shifted(const Ref& r, int width, int s) {
+  Expr e = cast(r, width);
+  return s == 0 ? e : shift_left(std::move(e), s);
 }
 
 // Floor of x / 2^s (s > 0) in `width` bits; arithmetic shift for a signed value. Extended before
 // the shift, truncated after it, so that no operand is context-extended.
-std::string floor_shift(const Ref& x, int s, int width) {
-  const std::string op = x.is_signed ? " >>> " : " >> ";
-  if (width >= x.width) return paren(cast(x, width) + op + std::to_string(s));
-  return std::to_string(width) + "'" + paren(x.name + op + std::to_string(s));
+Expr floor_shift(const Ref& x, int s, int width) {
+  const std::string op = x.is_signed ? ">>>" : ">>";
+  if (width >= x.width) return vast::paren(vast::binary(cast(x, width), op, vast::number(s)));
+  return vast::cast(width, vast::binary(x.expr(), op, vast::number(s)));
 }
 
-std::string add_sub(const Graph& g, const Node& n, int k, const std::vector<Ref>& ops) {
-  std::string t[2];
+Expr add_sub(const Graph& g, const Node& n, int k, const std::vector<Ref>& ops) {
+  std::optional<Expr> t[2];
   for (std::size_t i = 0; i < 2; ++i) {
     if (operand_demand(g, n.id, i, k) > 0) t[i] = shifted(ops[i], k, n.fmt.f - g.node(n.operands[i]).fmt.f);
   }
   // An operand aligned entirely above the k bits computed contributes nothing to them.
-  const std::string zero = literal(0, k, false);
+  const Expr zero = literal(0, k, false);
   if (n.op == Op::kAdd) {
-    if (t[0].empty() && t[1].empty()) return zero;
-    if (t[0].empty() || t[1].empty()) return t[0].empty() ? t[1] : t[0];
-    return t[0] + " + " + t[1];
+    if (!t[0] && !t[1]) return zero;
+    if (!t[0] || !t[1]) return t[0] ? *t[0] : *t[1];
+    return vast::binary(*t[0], "+", *t[1]);
   }
-  if (t[1].empty()) return t[0].empty() ? zero : t[0];
-  return (t[0].empty() ? zero : t[0]) + " - " + t[1];
+  if (!t[1]) return t[0] ? *t[0] : zero;
+  return vast::binary(t[0] ? *t[0] : zero, "-", *t[1]);
 }
 
 // An exact comparison across formats: both sides aligned to the finer fraction count in one
 // width, signed when either is.
-std::string compare(const Graph& g, const Node& n, const std::vector<Ref>& ops) {
+Expr compare(const Graph& g, const Node& n, const std::vector<Ref>& ops) {
   const Format a = g.node(n.operands[0]).fmt, b = g.node(n.operands[1]).fmt;
   const int f = std::max(a.f, b.f);
   const bool sgn = a.is_signed || b.is_signed;
@@ -64,11 +56,11 @@ std::string compare(const Graph& g, const Node& n, const std::vector<Ref>& ops) 
   const int wb = b.w + (f - b.f) + (sgn && !b.is_signed ? 1 : 0);
   const int wc = std::max(wa, wb);
   const auto side = [&](const Ref& r, int shift) {
-    std::string e = cast(r, wc);
-    if (sgn && !r.is_signed) e = "$signed" + paren(e);
-    return shift == 0 ? e : paren(e + " << " + std::to_string(shift));
+    Expr e = cast(r, wc);
+    if (sgn && !r.is_signed) e = vast::signed_(std::move(e));
+    return shift == 0 ? e : shift_left(std::move(e), shift);
   };
-  return side(ops[0], f - a.f) + (n.op == Op::kLt ? " < " : " <= ") + side(ops[1], f - b.f);
+  return vast::binary(side(ops[0], f - a.f), n.op == Op::kLt ? "<" : "<=", side(ops[1], f - b.f));
 }
 
 NodeCode resize(const Graph& g, const Node& n, int k, const std::vector<Ref>& ops, const std::string& wire) {
@@ -77,82 +69,90 @@ NodeCode resize(const Graph& g, const Node& n, int k, const std::vector<Ref>& op
   const Format o = n.fmt;
   const bool whole = k == o.w;
   // The saturated result: `v` compared with the plan's thresholds, else `inner`.
-  const auto saturated = [&](const Ref& v, const std::string& inner) {
-    std::string e = inner;
-    if (p.sat_low) e = paren(v.name + " < " + literal(p.low, v.width, v.is_signed)) + " ? " + literal(min_raw(o), k, o.is_signed && whole) + " : " + e;
-    if (p.sat_high) e = paren(v.name + " > " + literal(p.high, v.width, v.is_signed)) + " ? " + literal(max_raw(o), k, o.is_signed && whole) + " : " + e;
+  const auto saturated = [&](const Ref& v, Expr inner) {
+    Expr e = std::move(inner);
+    if (p.sat_low)
+      e = vast::ternary(vast::paren(vast::binary(v.expr(), "<", literal(p.low, v.width, v.is_signed))),
+                        literal(min_raw(o), k, o.is_signed && whole), std::move(e));
+    if (p.sat_high)
+      e = vast::ternary(vast::paren(vast::binary(v.expr(), ">", literal(p.high, v.width, v.is_signed))),
+                        literal(max_raw(o), k, o.is_signed && whole), std::move(e));
     return e;
   };
   if (p.shift < 0) {
     const int s = -p.shift;
-    const std::string body = k <= s ? literal(0, k, false) : shifted(x, k, s);
-    return {"", p.saturates() ? saturated(x, body) : body};
+    Expr body = k <= s ? literal(0, k, false) : shifted(x, k, s);
+    return {std::nullopt, p.saturates() ? saturated(x, std::move(body)) : std::move(body)};
   }
   const int s = p.shift;
   const auto rounded = [&](int width) {
-    std::string e = s == 0 ? cast(x, width) : floor_shift(x, s, width);
+    Expr e = s == 0 ? cast(x, width) : floor_shift(x, s, width);
     if (p.round_bit) {
       // Bit s-1 of the operand; beyond a signed operand's width, its sign.
       const int bit = std::min(s - 1, x.width - 1);
-      e += " + " + std::to_string(width) + "'(" + x.name + "[" + std::to_string(bit) + "])";
+      e = vast::binary(std::move(e), "+", vast::cast(width, vast::index(x.expr(), bit)));
     }
     return e;
   };
-  if (!p.saturates()) return {"", rounded(k)};
-  if (s == 0) return {"", saturated(x, cast(x, k))};  // the operand itself (whole: saturation reads it all)
+  if (!p.saturates()) return {std::nullopt, rounded(k)};
+  if (s == 0) return {std::nullopt, saturated(x, cast(x, k))};  // the operand itself (whole: saturation reads it all)
   const Ref v{wire + "_v", p.compared.w, p.compared.is_signed};
-  return {"wire " + range(v.width, v.is_signed) + v.name + " = " + rounded(v.width) + ";", saturated(v, cast(v, k))};
+  return {declaration(vast::NetKind::kWire, v.name, v.width, v.is_signed, rounded(v.width)), saturated(v, cast(v, k))};
 }
 
 }  // namespace
 
-std::string literal(i128 raw, int width, bool is_signed) {
+vast::Expr literal(i128 raw, int width, bool is_signed) {
   if (width < 1 || width > 128) throw std::invalid_argument("literal: width " + std::to_string(width));
-  const u128 mask = width == 128 ? ~u128{0} : (u128{1} << width) - 1;
-  return std::to_string(width) + (is_signed ? "'sh" : "'h") + hex(static_cast<u128>(raw) & mask);
+  return vast::literal(width, static_cast<u128>(raw), 'h', is_signed);
 }
 
-std::string range(int width, bool is_signed) {
-  std::string s = is_signed ? "signed " : "";
-  if (width > 1 || is_signed) {  // piecewise: GCC 12 warns falsely on "[" + string
-    s += '[';
-    s += std::to_string(width - 1);
-    s += ":0] ";
-  }
-  return s;
+vast::Item declaration(vast::NetKind net, const std::string& name, int width, bool is_signed, std::optional<vast::Expr> init) {
+  vast::Item d = net == vast::NetKind::kWire ? vast::wire(name, std::nullopt, std::move(init)) : vast::reg(name);
+  d.is_signed = is_signed;
+  if (width > 1 || is_signed) d.range = vast::bits(width);
+  return d;
 }
 
-std::string cast(const Ref& r, int width) { return r.width == width ? r.name : std::to_string(width) + "'" + paren(r.name); }
+std::optional<vast::Range> port_range(int width) {
+  if (width > 1) return vast::bits(width);
+  return std::nullopt;
+}
+
+vast::Expr cast(const Ref& r, int width) { return r.width == width ? r.expr() : vast::cast(width, r.expr()); }
 
 NodeCode node_code(const Graph& g, int id, int k, const std::vector<Ref>& ops, const std::string& wire) {
   const Node& n = g.node(id);
   const bool whole = k == n.fmt.w;
-  const auto narrowed = [&](const std::string& e) { return whole ? e : std::to_string(k) + "'" + paren(e); };
+  const auto narrowed = [&](Expr e) { return whole ? e : vast::cast(k, std::move(e)); };
+  const auto code = [](Expr e) { return NodeCode{std::nullopt, std::move(e)}; };
   switch (n.op) {
-    case Op::kInput: return {"", n.fmt.is_signed ? "$signed(" + n.port + ")" : n.port};
-    case Op::kConst: return {"", literal(n.value, k, n.fmt.is_signed && whole)};
+    case Op::kInput: return code(n.fmt.is_signed ? vast::signed_(vast::ref(n.port)) : vast::ref(n.port));
+    case Op::kConst: return code(literal(n.value, k, n.fmt.is_signed && whole));
     case Op::kAdd:
-    case Op::kSub: return {"", add_sub(g, n, k, ops)};
-    case Op::kMul: return {"", cast(ops[0], k) + " * " + cast(ops[1], k)};
+    case Op::kSub: return code(add_sub(g, n, k, ops));
+    case Op::kMul: return code(vast::binary(cast(ops[0], k), "*", cast(ops[1], k)));
     // Parenthesised: Yosys 0.23 reads "-24'(x)" as a cast of size -24.
-    case Op::kNeg: return {"", "-(" + cast(ops[0], k) + ")"};
+    case Op::kNeg: return code(vast::unary("-", vast::paren(cast(ops[0], k))));
     case Op::kScalePow2:
-    case Op::kOutput: return {"", cast(ops[0], k)};
-    case Op::kXor: return {"", cast(ops[0], k) + " ^ " + cast(ops[1], k)};
-    case Op::kSelect: return {"", ops[0].name + " ? " + cast(ops[1], k) + " : " + cast(ops[2], k)};
+    case Op::kOutput: return code(cast(ops[0], k));
+    case Op::kXor: return code(vast::binary(cast(ops[0], k), "^", cast(ops[1], k)));
+    case Op::kSelect: return code(vast::ternary(ops[0].expr(), cast(ops[1], k), cast(ops[2], k)));
     case Op::kShl:
-      return {"", k <= n.amount ? literal(0, k, false) : cast(ops[0], k) + " << " + std::to_string(n.amount)};
+      return code(k <= n.amount ? literal(0, k, false) : vast::binary(cast(ops[0], k), "<<", vast::number(n.amount)));
     case Op::kShr: {
-      if (n.amount >= n.fmt.w) return {"", literal(0, k, false)};
-      const std::string e = ops[0].name + " >> " + std::to_string(n.amount);
-      return {"", ops[0].width == k ? e : std::to_string(k) + "'" + paren(e)};
+      if (n.amount >= n.fmt.w) return code(literal(0, k, false));
+      Expr e = vast::binary(ops[0].expr(), ">>", vast::number(n.amount));
+      return code(ops[0].width == k ? std::move(e) : vast::cast(k, std::move(e)));
     }
-    case Op::kMin: return {"", narrowed(paren(ops[1].name + " < " + ops[0].name) + " ? " + ops[1].name + " : " + ops[0].name)};
-    case Op::kMax: return {"", narrowed(paren(ops[0].name + " < " + ops[1].name) + " ? " + ops[1].name + " : " + ops[0].name)};
+    case Op::kMin:
+      return code(narrowed(vast::ternary(vast::paren(vast::binary(ops[1].expr(), "<", ops[0].expr())), ops[1].expr(), ops[0].expr())));
+    case Op::kMax:
+      return code(narrowed(vast::ternary(vast::paren(vast::binary(ops[0].expr(), "<", ops[1].expr())), ops[1].expr(), ops[0].expr())));
     case Op::kLt:
     case Op::kLe: {
       const std::optional<bool> known = known_compare(g, id);
-      return {"", known ? literal(*known ? 1 : 0, 1, false) : compare(g, n, ops)};
+      return code(known ? literal(*known ? 1 : 0, 1, false) : compare(g, n, ops));
     }
     case Op::kResize: return resize(g, n, k, ops, wire);
   }

@@ -1,0 +1,79 @@
+// The phase FSM (ACCELERATOR.md: idle, load, rollout, weighting, lane sums, tail, writes, done)
+// with the counters it starts, and the waveform-only signals naming the phase and the working
+// MPPI stage.
+#include "rtl_gen/codegen/accel_layout.hpp"
+
+namespace mppi::rtl::accel {
+
+using namespace vast;
+
+namespace {
+
+Stmt go(const char* state) { return assign(ref("state"), ref(state)); }
+
+CaseItem phase(const char* label, std::vector<Stmt> body, int stage) {
+  return CaseItem{label ? std::vector<Expr>{ref(label)} : std::vector<Expr>{}, std::move(body), stage};
+}
+
+}  // namespace
+
+Section phase_fsm(const Layout& l) {
+  const Expr la = ref("la"), wc = ref("wc"), wi = ref("wi");
+  const int la_w = l.load_count_w, wc_w = l.weight_count_w, wi_w = l.write_count_w;
+  const std::vector<Stmt> reset = {go("S_IDLE"), assign(la, dec(la_w, 0)), assign(wc, dec(wc_w, 0)).with_stage(3),
+                                   assign(wi, dec(wi_w, 0)).with_stage(4), assign(ref("tail_sent"), bit(false)).with_stage(4)};
+  std::vector<Stmt> capture;  // the tail's results, when it is done
+  for (int i = 0; i < 2 * l.N; ++i) capture.push_back(assign(index(ref("un_rf"), i), ref("u_next_" + std::to_string(i))));
+  for (const char* out : {"u0_steer", "u0_accel", "health"}) capture.push_back(assign(ref(out), ref(std::string("tail_") + out)));
+  capture.push_back(assign(ref("weight_sum"), ref("S_all")));
+  capture.push_back(assign(wi, dec(wi_w, 0)));
+  capture.push_back(go("S_WRITE"));
+  const Stmt phases = case_(
+      ref("state"),
+      {phase("S_IDLE",
+             {if_(ref("ap_start"), {assign(ref("seed_r"), ref("seed")).with_stage(1), assign(ref("step_r"), ref("step")).with_stage(1),
+                                    assign(la, dec(la_w, 0)), go("S_LOAD")})},
+             2),
+       phase("S_LOAD", {assign(la, add(la, dec(la_w, 1))), if_(ref("roll_start"), {go("S_ROLL")})}, 2),
+       phase("S_ROLL", {if_(ref("ro_last"), {assign(wc, dec(wc_w, 0)).with_stage(3), go("S_WEIGHT")})}, 2),
+       phase("S_WEIGHT",
+             {assign(wc, add(wc, dec(wc_w, 1))),
+              if_(eq(wc, dec(wc_w, static_cast<u128>(l.per_lane + l.depths.weight))), {go("S_TREE")})},
+             3),
+       phase("S_TREE", {block({assign(ref("tail_sent"), bit(false)), go("S_TAIL")})}, 4),
+       phase("S_TAIL", {assign(ref("tail_sent"), bit(true)), if_(ref("tail_out_valid"), std::move(capture))}, 4),
+       phase("S_WRITE", {assign(wi, add(wi, dec(wi_w, 1))), if_(eq(wi, dec(wi_w, static_cast<u128>(2 * l.N - 1))), {go("S_DONE")})}, 4),
+       phase(nullptr, {go("S_IDLE").with_comment("S_DONE: ap_done for one cycle")}, 4)});
+  return {always_ff("ap_clk", {block({if_(ref("ap_rst"), reset, {block({std::move(Stmt(phases)).with_mark(mark("fsm", "state"))})})})})
+              .with_stage(2),
+          blank()};
+}
+
+Section waveform_view(const Layout&, std::size_t& lint_waivers) {
+  const char* states[] = {"IDLE", "LOAD", "ROLL", "WEIGHT", "TREE", "TAIL", "WRITE"};
+  const int column = 26;  // under the first condition
+  Expr name = string_literal("DONE");
+  for (int i = 6; i >= 0; --i) {
+    Expr e = ternary(eq(ref("state"), ref(std::string("S_") + states[i])), string_literal(states[i]), std::move(name));
+    if (i == 3 || i == 6) e.break_indent = column;
+    name = std::move(e);
+  }
+  lint_waivers += 5;
+  return {
+      comment("For waveforms only (nothing reads them; synthesis drops them): the FSM phase by name (show"),
+      comment("phase_name as ASCII in GTKWave) and which of the four MPPI stages is working, lane 0 for the"),
+      comment("per-lane ones: 1 noise, 2 rollout and cost, 3 weights and weighted sums, 4 update."),
+      pragma("verilator lint_off UNUSEDSIGNAL"),
+      wire("phase_name", bits(48), std::move(name)),
+      wire("stage1_noise", std::nullopt, ref("l0_noise_valid")),
+      wire("stage2_rollout", std::nullopt, ref("rl_valid")),
+      wire("stage3_weight", std::nullopt, ref("l0_e_valid")),
+      wire("stage4_update", std::nullopt,
+           binary(binary(eq(ref("state"), ref("S_TREE")), "||", eq(ref("state"), ref("S_TAIL"))), "||",
+                  eq(ref("state"), ref("S_WRITE")))),
+      pragma("verilator lint_on UNUSEDSIGNAL"),
+      blank(),
+  };
+}
+
+}  // namespace mppi::rtl::accel

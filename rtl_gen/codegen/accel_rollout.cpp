@@ -1,0 +1,61 @@
+// The rollout phase's schedule: the start delays of the seed, noise and rollout loops and of the
+// rollout outputs (one master schedule, ACCELERATOR.md), their loop counters, and what the
+// rollout loop's step decodes: the t = 0 mux select, the control indices, the step's weights.
+#include "hls/fixed.hpp"
+#include "rtl_gen/codegen/accel_layout.hpp"
+
+namespace mppi::rtl::accel {
+
+using namespace vast;
+
+namespace {
+
+// The stage-cost weights of the last step and of the others (hls::step_weights) as the cost
+// format's raw bits, selected by rl_final.
+Section step_weights(const Layout& l) {
+  const hls::KernelParams& kp = *l.kp;
+  const auto raw = [&](int t, int i) {
+    return static_cast<u128>(hls::from_double(hls::step_weights(kp, t)[static_cast<std::size_t>(i)], kp.fmt.cost).raw);
+  };
+  const char* names[4] = {"q_x", "q_y", "q_yaw", "q_v"};
+  Section s;
+  for (int i = 0; i < 4; ++i) {
+    const std::string w = std::string("rl_") + names[i];
+    s.push_back(wire(w, bits(l.cost_w),
+                     ternary(ref("rl_final"), hex(l.cost_w, raw(l.N - 1, i)).with_mark(mark("constant", w + ":final")),
+                             hex(l.cost_w, raw(0, i)).with_mark(mark("constant", w + ":other")))));
+  }
+  return s;
+}
+
+}  // namespace
+
+Section loop_schedule(const Layout& l) {
+  const int D = l.loop_delay, tw = l.step_w;
+  const auto start_tap = [&](int k) { return index(ref("start_d"), number(k).with_mark(mark("start", "start_d"))); };
+  Section s = {
+      comment("Rollout: the seed loop starts with the phase, the noise loop L_seed later, the rollout loop"),
+      comment("L_seed + L_noise later, and the rollout outputs (ro) L_rollout after that."),
+      reg("start_d", Range{D, 1}),
+      always_ff("ap_clk", {assign(ref("start_d"), ternary(ref("ap_rst"), dec(D, 0),
+                                                          concat({slice(ref("start_d"), D - 1, 1), ref("roll_start")})))}),
+      wire("sl_start", std::nullopt, ref("roll_start")).with_stage(1),
+      wire("nl_start", std::nullopt, start_tap(l.depths.seed)).with_stage(1),
+      wire("rl_start", std::nullopt, start_tap(l.depths.seed + l.depths.noise)),
+      wire("ro_start", std::nullopt, start_tap(D)),
+  };
+  for (const char* c : {"sl", "nl", "rl", "ro"})
+    for (Item& i : loop_counter(l, c, c[0] == 's' || c[0] == 'n' ? 1 : 2)) s.push_back(std::move(i));
+  s.push_back(wire("rl_t0", std::nullopt, eq(ref("rl_t"), dec(tw, 0))));
+  s.push_back(wire("rl_u_steer", bits(tw + 1), concat({ref("rl_t"), bit(false)})));
+  s.push_back(wire("rl_u_accel", bits(tw + 1), concat({ref("rl_t"), bit(true)})));
+  s.push_back(wire("rl_final", std::nullopt, eq(ref("rl_t"), dec(tw, l.N - 1))));
+  for (Item& i : step_weights(l)) s.push_back(std::move(i));
+  s.push_back(valid_wire("cost_write", land(ref("ro_valid"), eq(ref("ro_t"), dec(tw, l.N - 1)))));
+  s.push_back(blank());
+  for (Item& i : s)
+    if (i.stage == 0) i.stage = 2;
+  return s;
+}
+
+}  // namespace mppi::rtl::accel
