@@ -3,8 +3,9 @@
 // generated ci and paper designs, Verilog from elsewhere (-DMPPI_RTL_DIR) or a mutant. Each build
 // is a plugin (a shared object made by build_accel_plugin.sh) exporting mppi_accel_create().
 //
-// The pins are the design's ports (rtl_gen/ACCELERATOR.md) as plain members named like the
-// ports, so uvm_lite's bus adapters (vitis_buses.hpp) work on AccelPins as on a Verilated top.
+// The pins are the design's ports (hls/accel_interface.hpp, the list the generator's port list
+// also comes from) as plain members named like the ports, so uvm_lite's bus adapters
+// (vitis_buses.hpp) work on AccelPins as on a Verilated top.
 // Inputs written here reach the model at the next posedge()/settle(); outputs are the values
 // after the last of them.
 #pragma once
@@ -14,24 +15,19 @@
 #include <string>
 #include <vector>
 
+#include "hls/accel_interface.hpp"
 #include "verilator/x_random_args.hpp"
 
 namespace mppi::vl {
 
+// Generated from hls/accel_interface.hpp's port list (MPPI_ACCEL_PINS): every port but the
+// clock, one bit as bool and wider ports as 64-bit words; ap_rst starts asserted, the rest at 0.
 struct AccelPins {
-  // inputs
-  bool ap_rst = true;
-  bool ap_start = false;
-  std::uint64_t x0_q0 = 0, u_in_q0 = 0, xref_q0 = 0;
-  std::uint64_t seed = 0, step = 0;
-  // outputs
-  bool ap_done = false, ap_idle = false, ap_ready = false;
-  std::uint64_t x0_address0 = 0, u_in_address0 = 0, xref_address0 = 0, u_out_address0 = 0;
-  bool x0_ce0 = false, u_in_ce0 = false, xref_ce0 = false, u_out_ce0 = false, u_out_we0 = false;
-  std::uint64_t u_out_d0 = 0;
-  std::uint64_t j_min = 0, weight_sum = 0, health = 0, u0_steer = 0, u0_accel = 0;
-  bool j_min_ap_vld = false, weight_sum_ap_vld = false, health_ap_vld = false;
-  bool u0_steer_ap_vld = false, u0_accel_ap_vld = false;
+#define MPPI_ACCEL_PIN_(name, dir, role, width)                      \
+  ::mppi::hls::accel::PinType<::mppi::hls::accel::Width::width> name = \
+      ::mppi::hls::accel::pin_initial(::mppi::hls::accel::Role::role);
+  MPPI_ACCEL_PINS(MPPI_ACCEL_PIN_)
+#undef MPPI_ACCEL_PIN_
 };
 
 // The clock assumed for Verilog from elsewhere, whose info header does not give one: the

@@ -77,41 +77,18 @@ class VerilatedAccel final : public mppi::vl::AccelModel {
   void bare_cycle() override { h_.tick(); }
 
  private:
+  // The pins of hls/accel_interface.hpp: inputs to the model, outputs from it.
   void copy_in() {
     Vmppi_accel& t = h_.top();
-    t.ap_rst = pins_.ap_rst;
-    t.ap_start = pins_.ap_start;
-    t.x0_q0 = pins_.x0_q0;
-    t.u_in_q0 = pins_.u_in_q0;
-    t.xref_q0 = pins_.xref_q0;
-    t.seed = pins_.seed;
-    t.step = pins_.step;
+#define MPPI_COPY_IN_(name, dir, role, width) MPPI_ACCEL_IF_##dir##_IN(t.name = pins_.name;)
+    MPPI_ACCEL_PINS(MPPI_COPY_IN_)
+#undef MPPI_COPY_IN_
   }
   void copy_out() {
     const Vmppi_accel& t = h_.top();
-    pins_.ap_done = t.ap_done;
-    pins_.ap_idle = t.ap_idle;
-    pins_.ap_ready = t.ap_ready;
-    pins_.x0_address0 = t.x0_address0;
-    pins_.x0_ce0 = t.x0_ce0;
-    pins_.u_in_address0 = t.u_in_address0;
-    pins_.u_in_ce0 = t.u_in_ce0;
-    pins_.xref_address0 = t.xref_address0;
-    pins_.xref_ce0 = t.xref_ce0;
-    pins_.u_out_address0 = t.u_out_address0;
-    pins_.u_out_ce0 = t.u_out_ce0;
-    pins_.u_out_we0 = t.u_out_we0;
-    pins_.u_out_d0 = t.u_out_d0;
-    pins_.j_min = t.j_min;
-    pins_.j_min_ap_vld = t.j_min_ap_vld;
-    pins_.weight_sum = t.weight_sum;
-    pins_.weight_sum_ap_vld = t.weight_sum_ap_vld;
-    pins_.health = t.health;
-    pins_.health_ap_vld = t.health_ap_vld;
-    pins_.u0_steer = t.u0_steer;
-    pins_.u0_steer_ap_vld = t.u0_steer_ap_vld;
-    pins_.u0_accel = t.u0_accel;
-    pins_.u0_accel_ap_vld = t.u0_accel_ap_vld;
+#define MPPI_COPY_OUT_(name, dir, role, width) MPPI_ACCEL_IF_##dir##_OUT(pins_.name = t.name;)
+    MPPI_ACCEL_PINS(MPPI_COPY_OUT_)
+#undef MPPI_COPY_OUT_
   }
 
   mppi::vl::ModelHarness<Vmppi_accel> h_;

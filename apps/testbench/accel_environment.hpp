@@ -17,6 +17,7 @@
 #include "apps/testbench/accel_transaction.hpp"
 #include "apps/testbench/golden_check.hpp"
 #include "apps/testbench/mppi_coverage.hpp"
+#include "hls/accel_interface.hpp"
 #include "uvm_lite/ap_ctrl_hs.hpp"
 #include "uvm_lite/ap_memory.hpp"
 #include "uvm_lite/environment.hpp"
@@ -27,17 +28,18 @@
 
 namespace mppi::tb {
 
-MPPI_AP_MEMORY_RO_BUS(X0Bus, x0, 0)
-MPPI_AP_MEMORY_RO_BUS(UInBus, u_in, 0)
-MPPI_AP_MEMORY_RO_BUS(XrefBus, xref, 0)
-MPPI_AP_MEMORY_WO_BUS(UOutBus, u_out, 0)
-MPPI_SCALAR_IN_BUS(SeedBus, seed)
-MPPI_SCALAR_IN_BUS(StepBus, step)
-MPPI_SCALAR_OUT_BUS(JMinBus, j_min)
-MPPI_SCALAR_OUT_BUS(WeightSumBus, weight_sum)
-MPPI_SCALAR_OUT_BUS(HealthBus, health)
-MPPI_SCALAR_OUT_BUS(U0SteerBus, u0_steer)
-MPPI_SCALAR_OUT_BUS(U0AccelBus, u0_accel)
+// One bus per kernel argument of hls/accel_interface.hpp, named <argument>_bus, by its interface.
+#define MPPI_TB_BUS_ap_memory_in(arg) MPPI_AP_MEMORY_RO_BUS(arg##_bus, arg, 0)
+#define MPPI_TB_BUS_ap_memory_out(arg) MPPI_AP_MEMORY_WO_BUS(arg##_bus, arg, 0)
+#define MPPI_TB_BUS_scalar_in(arg) MPPI_SCALAR_IN_BUS(arg##_bus, arg)
+#define MPPI_TB_BUS_scalar_out(arg) MPPI_SCALAR_OUT_BUS(arg##_bus, arg)
+#define MPPI_TB_BUS_(arg, interface, width, words) MPPI_TB_BUS_##interface(arg)
+MPPI_ACCEL_ARGUMENTS(MPPI_TB_BUS_)
+#undef MPPI_TB_BUS_
+#undef MPPI_TB_BUS_ap_memory_in
+#undef MPPI_TB_BUS_ap_memory_out
+#undef MPPI_TB_BUS_scalar_in
+#undef MPPI_TB_BUS_scalar_out
 
 using Pins = vl::AccelPins;
 
@@ -98,17 +100,17 @@ class AccelEnvironment : public uvm::Environment {
   int xw_ = 0;  // the state arrays' word width
   uvm::ApMemory x0_, u_in_, xref_, u_out_;
   uvm::ApCtrlHsAgent<uvm::ApCtrlBus<Pins>> ctrl_;
-  uvm::ApMemoryPort<X0Bus<Pins>> x0_port_;
-  uvm::ApMemoryPort<UInBus<Pins>> u_in_port_;
-  uvm::ApMemoryPort<XrefBus<Pins>> xref_port_;
-  uvm::ApMemoryPort<UOutBus<Pins>> u_out_port_;
-  uvm::ScalarDriver<SeedBus<Pins>> seed_;
-  uvm::ScalarDriver<StepBus<Pins>> step_;
-  uvm::ScalarOutputMonitor<JMinBus<Pins>> j_min_;
-  uvm::ScalarOutputMonitor<WeightSumBus<Pins>> weight_sum_;
-  uvm::ScalarOutputMonitor<HealthBus<Pins>> health_;
-  uvm::ScalarOutputMonitor<U0SteerBus<Pins>> u0_steer_;
-  uvm::ScalarOutputMonitor<U0AccelBus<Pins>> u0_accel_;
+  uvm::ApMemoryPort<x0_bus<Pins>> x0_port_;
+  uvm::ApMemoryPort<u_in_bus<Pins>> u_in_port_;
+  uvm::ApMemoryPort<xref_bus<Pins>> xref_port_;
+  uvm::ApMemoryPort<u_out_bus<Pins>> u_out_port_;
+  uvm::ScalarDriver<seed_bus<Pins>> seed_;
+  uvm::ScalarDriver<step_bus<Pins>> step_;
+  uvm::ScalarOutputMonitor<j_min_bus<Pins>> j_min_;
+  uvm::ScalarOutputMonitor<weight_sum_bus<Pins>> weight_sum_;
+  uvm::ScalarOutputMonitor<health_bus<Pins>> health_;
+  uvm::ScalarOutputMonitor<u0_steer_bus<Pins>> u0_steer_;
+  uvm::ScalarOutputMonitor<u0_accel_bus<Pins>> u0_accel_;
   uvm::Scoreboard<AccelTransaction> exact_;
   uvm::Scoreboard<AccelTransaction> golden_;
   MppiCoverage coverage_;
