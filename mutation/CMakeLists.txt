@@ -1,5 +1,6 @@
 # mutation/: fault injection for the regression (mutation.hpp): mutants of a generated design
-# directory, for ci/mutation.sh and `mppi mutate`. Reads generated Verilog only.
+# directory, for ci/mutation.sh and `mppi mutate`. Reads the generated Verilog and rebuilds the
+# generator's trees of it (rtl_gen/codegen/).
 add_library(mppi_mutation STATIC
   mutation.cpp
   mutation_text.cpp
@@ -7,4 +8,4 @@ add_library(mppi_mutation STATIC
   mutation_top.cpp
 )
 target_include_directories(mppi_mutation PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mppi_mutation PUBLIC mppi_common)
+target_link_libraries(mppi_mutation PUBLIC mppi_rtl_gen mppi_common)

@@ -141,6 +141,20 @@ std::vector<int> flip_window(const Literal& l) {
   return r;
 }
 
+std::vector<int> flip_window(const vast::Expr& e) {
+  const auto bit = [&](int b) { return ((e.value >> b) & 1) != 0; };
+  const bool negative = e.is_signed && bit(e.width - 1);
+  int m = 0;
+  for (int b = e.width - 1; b >= 0; --b)
+    if (bit(b) != negative) {
+      m = b;
+      break;
+    }
+  std::vector<int> r;
+  for (int b = std::max(0, m - 7); b <= std::min(e.width - 1, m + 1); ++b) r.push_back(b);
+  return r;
+}
+
 Literal with_value(Literal l, std::uint64_t v) {
   for (int b = 0; b < l.width; ++b) l.bits[b] = b < 64 && ((v >> b) & 1);
   return l;

@@ -1,14 +1,17 @@
-// Internals of the mutant generator (mutation.hpp): the text helpers shared by the site finders
-// of the datapath modules (mutation_datapath.cpp) and of the top level (mutation_top.cpp).
+// Internals of the mutant generator (mutation.hpp): the site collector and the helpers shared by
+// the site finders of the datapath modules (mutation_datapath.cpp, on their syntax trees) and of
+// the top level (mutation_top.cpp, still on its text).
 #pragma once
 
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "mutation/mutation.hpp"
+#include "rtl_gen/codegen/vast.hpp"
 
 namespace mppi::rtl::mutation_detail {
 
@@ -41,6 +44,7 @@ std::string render(const Literal& l);  // in its own base, width and signedness
 // The bits worth flipping: the top eight significant bits and the one above (a flip far below
 // the precision used is an equivalent mutant by construction; those tell nothing).
 std::vector<int> flip_window(const Literal& l);
+std::vector<int> flip_window(const vast::Expr& literal);  // the same for a tree's literal
 Literal with_value(Literal l, std::uint64_t v);
 
 // Collects the sites of one file.
@@ -59,6 +63,21 @@ class Sites {
     s.description = what;
     s.mutated = std::move(mutated);
     out_.push_back(std::move(s));
+  }
+  // Item `item` of the file's tree replaced by `mutated`, which must print as the same lines but
+  // one (std::logic_error otherwise): the site is that line.
+  void add_item(std::size_t item, const vast::Item& mutated, MutationKind k, int stage, const std::string& target,
+                const std::string& what) {
+    const std::vector<std::string> before = vast::print_item(f_.tree->items.at(item), 2), after = vast::print_item(mutated, 2);
+    std::size_t changed = before.size();
+    for (std::size_t j = 0; j < before.size() && j < after.size(); ++j)
+      if (before[j] != after[j]) {
+        if (changed != before.size()) throw std::logic_error("mutation: a site changes two lines of " + f_.name);
+        changed = j;
+      }
+    if (before.size() != after.size()) throw std::logic_error("mutation: a site changes the line count of " + f_.name);
+    if (changed == before.size()) return;
+    add(f_.item_lines.at(item) + changed, k, stage, target, what, after[changed]);
   }
   const VerilogDesign::File& file() const { return f_; }
 

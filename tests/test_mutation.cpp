@@ -1,5 +1,5 @@
-// The mutant generator (mutation/mutation.hpp): on hand-written lines of the emitter's and the
-// template's shapes, each kind's exact rewrite; on the generated paper design, every kind and
+// The mutant generator (mutation/mutation.hpp): on a hand-built datapath tree and hand-written
+// lines of the top level's shapes, each kind's exact rewrite; on the generated paper design, every kind and
 // stage present, a deterministic choice per seed, each mutant one changed line of one file,
 // unique signatures, rejected sites replaced.
 #include <gtest/gtest.h>
@@ -80,12 +80,60 @@ const char* kTop = R"(module mppi_accel (
 endmodule
 )";
 
+// kDatapath as the emitter's tree: the node wires and register copies marked as
+// verilog_emitter.hpp marks them (the datapath sites are found in the tree).
+vast::Module datapath_tree() {
+  using namespace mppi::rtl::vast;
+  const auto node = [](std::string name, int width, bool is_signed, Expr e, std::string op, int stage, std::string fmt) {
+    Item d = wire(name, width > 1 ? std::optional<Range>(bits(width)) : std::nullopt, std::move(e));
+    d.is_signed = is_signed;
+    return std::move(d).with_comment("stage " + std::to_string(stage) + ", " + op + ", " + fmt).with_mark({"node", name, op, stage});
+  };
+  const auto sreg = [](std::string name) {
+    Item r = reg(std::move(name), bits(8));
+    r.is_signed = true;
+    return r;
+  };
+  const auto slit = [](int w, u128 v) { return literal(w, v, 'h', true); };
+  Module m;
+  m.name = "weight";
+  m.ports = {{Direction::kInput, NetKind::kWire, std::nullopt, "clk", {}},
+             {Direction::kInput, NetKind::kWire, std::nullopt, "in_valid", {}},
+             {Direction::kInput, NetKind::kWire, bits(8), "a", {}},
+             {Direction::kOutput, NetKind::kWire, std::nullopt, "out_valid", {}},
+             {Direction::kOutput, NetKind::kWire, bits(5), "e", {}}};
+  const Expr n2 = ref("weight_add_n2"), n3 = ref("weight_resize_n3"), c1 = ref("weight_const_n1");
+  const Expr d1 = ref("weight_resize_n3_d1"), d2 = ref("weight_resize_n3_d2");
+  m.items = {
+      reg("valid_d", Range{2, 1}),
+      continuous(ref("out_valid"), index(ref("valid_d"), 2)).with_mark({"valid", "out_valid", "", 2}),
+      node("weight_a_n0", 8, true, signed_(ref("a")), "input", 0, "s8.0"),
+      node("weight_const_n1", 8, true, slit(8, 0x13), "const", 0, "s8.4"),
+      node("weight_add_n2", 9, true, binary(cast(9, ref("weight_a_n0")), "+", cast(9, c1)), "add", 0, "s9.4"),
+      node("weight_resize_n3", 8, true,
+           ternary(paren(binary(n2, ">", slit(9, 0x7f))), slit(8, 0x7f),
+                   ternary(paren(binary(n2, "<", slit(9, 0x180))), slit(8, 0x80), cast(8, n2))),
+           "resize", 0, "s8.4"),
+      sreg("weight_resize_n3_d1"),
+      sreg("weight_resize_n3_d2"),
+      always_ff("clk", {block({assign(d1, n3).with_mark({"register", "weight_resize_n3", "", 1}),
+                               assign(d2, d1).with_mark({"register", "weight_resize_n3", "", 2})})}),
+      node("weight_lt_n4", 1, false, binary(d2, "<", c1), "lt", 2, "u1.0"),
+      node("weight_min_n5", 8, true, ternary(paren(binary(c1, "<", d2)), c1, d2), "min", 2, "s8.4"),
+      continuous(ref("e"), binary(slice(ref("weight_min_n5"), 4, 0), "^", concat({dec(4, 0), ref("weight_lt_n4")}))),
+  };
+  return m;
+}
+
 VerilogDesign small_design() {
   const fs::path d = temp_dir("small");
   write(d / "mppi_accel.v", kTop);
   write(d / "weight.v", kDatapath);
   write(d / "mppi_accel_small_info.h", "struct mppi_accel_small_info {};\n");
-  return load_verilog_design(d);
+  VerilogDesign r = load_verilog_design(d);
+  for (auto& f : r.files)
+    if (f.name == "weight.v") f = tree_file("weight.v", datapath_tree());
+  return r;
 }
 
 const MutationSite* find(const std::vector<MutationSite>& sites, const std::string& signature_prefix) {
@@ -105,6 +153,10 @@ std::string mutated(const std::vector<MutationSite>& sites, const std::string& p
 fs::path paper_dir() { return fs::path(MPPI_RTL_ACCEL_DIR) / "accel_paper"; }
 
 }  // namespace
+
+TEST(Mutation, TheHandBuiltTreePrintsTheDatapathText) {
+  EXPECT_EQ(vast::print(datapath_tree()), kDatapath);
+}
 
 TEST(Mutation, DatapathRewrites) {
   const std::vector<MutationSite> s = find_mutation_sites(small_design());
@@ -164,8 +216,26 @@ TEST(Mutation, RejectsADirectoryWithoutTheTopLevel) {
   EXPECT_THROW(load_verilog_design(d), std::runtime_error);
 }
 
+TEST(Mutation, DatapathsNeedTheGeneratorsTrees) {
+  // Without a tree a datapath module has no sites to find; with an info header but files the
+  // generator did not write, attach_trees refuses.
+  const fs::path d = temp_dir("foreign");
+  write(d / "mppi_accel.v", kTop);
+  write(d / "weight.v", kDatapath);
+  EXPECT_THROW(find_mutation_sites(load_verilog_design(d)), std::invalid_argument);
+  EXPECT_THROW(load_generated_design(d), std::runtime_error);  // no info header
+  write(d / "mppi_accel_x_info.h", "static constexpr int kK = 64, kN = 8, kP = 2, kG = 32;\nstatic constexpr double kClockMhz = 200;\n");
+  EXPECT_THROW(load_generated_design(d), std::runtime_error);  // weight.v is not the generator's
+}
+
+// The generated paper design with its trees, built once.
+const VerilogDesign& paper_design() {
+  static const VerilogDesign d = load_generated_design(paper_dir());
+  return d;
+}
+
 TEST(Mutation, PaperDesignHasEveryKindInEveryStage) {
-  const VerilogDesign d = load_verilog_design(paper_dir());
+  const VerilogDesign& d = paper_design();
   const std::vector<MutationSite> sites = find_mutation_sites(d);
   std::map<MutationKind, std::set<int>> stages;
   std::set<std::string> signatures;
@@ -186,7 +256,7 @@ TEST(Mutation, PaperDesignHasEveryKindInEveryStage) {
 }
 
 TEST(Mutation, DeterministicPerSeed) {
-  const VerilogDesign d = load_verilog_design(paper_dir());
+  const VerilogDesign& d = paper_design();
   const std::vector<MutationSite> sites = find_mutation_sites(d);
   const auto sigs = [&](std::uint64_t seed) {
     std::vector<std::string> r;
@@ -194,12 +264,12 @@ TEST(Mutation, DeterministicPerSeed) {
     return r;
   };
   EXPECT_EQ(sigs(1), sigs(1));
-  EXPECT_EQ(find_mutation_sites(load_verilog_design(paper_dir())).size(), sites.size());
+  EXPECT_EQ(find_mutation_sites(load_generated_design(paper_dir())).size(), sites.size());
   EXPECT_NE(sigs(1), sigs(2));
 }
 
 TEST(Mutation, EachMutantChangesExactlyOneLine) {
-  const VerilogDesign d = load_verilog_design(paper_dir());
+  const VerilogDesign& d = paper_design();
   const MutantSelection sel = select_mutants(find_mutation_sites(d), 60, 1);
   const fs::path out = temp_dir("one_line");
   for (std::size_t i = 0; i < sel.mutants.size(); ++i) {
@@ -225,7 +295,7 @@ TEST(Mutation, EachMutantChangesExactlyOneLine) {
 }
 
 TEST(Mutation, RejectedSitesAreReplacedFromTheSamePool) {
-  const VerilogDesign d = load_verilog_design(paper_dir());
+  const VerilogDesign& d = paper_design();
   const std::vector<MutationSite> sites = find_mutation_sites(d);
   int calls = 0;
   const MutantSelection sel = select_mutants(sites, 21, 5, [&](const MutationSite&) { return ++calls % 3 != 0; });
