@@ -86,8 +86,7 @@ void register_mutate(CLI::App& app) {
     rtl::MutantSelection sel;
     if (!o->select.empty()) {
       for (const auto& sig : o->select) {
-        // A trailing '*' takes the first site with that prefix: top-level signatures end in a
-        // hash of their line, which a template edit changes.
+        // A trailing '*' takes the first site with that prefix.
         const bool prefix = sig.ends_with("*");
         const std::string key = prefix ? sig.substr(0, sig.size() - 1) : sig;
         const auto it = std::find_if(sites.begin(), sites.end(), [&](const rtl::MutationSite& s) {

@@ -3,7 +3,7 @@
 # generator's trees of it (rtl_gen/codegen/).
 add_library(mppi_mutation STATIC
   mutation.cpp
-  mutation_text.cpp
+  mutation_sites.cpp
   mutation_datapath.cpp
   mutation_top.cpp
 )

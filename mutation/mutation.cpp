@@ -1,6 +1,6 @@
 // The mutant generator's public part (mutation.hpp): loading a design, the sites of every file
 // (mutation_datapath.cpp, mutation_top.cpp), the seeded choice, writing mutants and the manifest.
-// Signatures name the node or a hash of the original line, not its number, so
+// Signatures name the tree node (its IR node or owner and the change), not its line, so
 // mutation/equivalent.tsv survives unrelated edits.
 #include "mutation/mutation.hpp"
 
@@ -13,7 +13,7 @@
 #include <tuple>
 
 #include "hls/kernel_params.hpp"
-#include "mutation/mutation_text.hpp"
+#include "mutation/mutation_sites.hpp"
 #include "rtl_gen/codegen/accelerator.hpp"
 
 namespace mppi::rtl {
@@ -115,10 +115,9 @@ void attach_trees(VerilogDesign& d) {
   kp.P = static_cast<int>(info_value(text, "kP", info));
   kp.fmt = hls::make_formats({});
   const AcceleratorBuild b = build_accelerator(kp, 1000.0 / info_value(text, "kClockMhz", info));
-  std::map<std::string, const vast::Module*> trees = {{"tail.v", &b.tail.emitted.module}};
+  std::map<std::string, const vast::Module*> trees = {{"mppi_accel.v", &b.top}, {"tail.v", &b.tail.emitted.module}};
   for (const auto& e : b.datapaths) trees[e.build.name + ".v"] = &e.emitted.module;
   for (auto& f : d.files) {
-    if (f.name == "mppi_accel.v") continue;
     const auto it = trees.find(f.name);
     if (it == trees.end()) throw std::runtime_error(d.dir.string() + ": " + f.name + " is not a module the generator makes");
     VerilogDesign::File t = tree_file(f.name, *it->second);

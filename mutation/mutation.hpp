@@ -1,9 +1,10 @@
 // Fault injection for the regression: mutants of the generated Verilog (mppi_accel.v and its
 // datapath modules), each one changed line of an otherwise exact copy of the design, so that
-// ci/mutation.sh can show which faults the RTL regression catches. The datapath modules are
-// mutated on the generator's syntax trees (rtl_gen/codegen/vast.hpp: each IR node's wire is
-// marked with its node, op and stage, verilog_emitter.hpp), rebuilt for the design on disk and
-// checked to print exactly its files; the top level, for now, on its text (mutation_top.cpp).
+// ci/mutation.sh can show which faults the RTL regression catches. Works on the generator's
+// syntax trees (rtl_gen/codegen/vast.hpp), rebuilt for the design on disk and checked to print
+// exactly its files: sites are tree nodes, found by their kinds and the emitters' marks (a
+// datapath wire's IR node, op and stage, verilog_emitter.hpp; the top level's valid bits,
+// addresses, constants, taps, FSM, accel_*.cpp), never by parsing text.
 #pragma once
 
 #include <cstdint>
@@ -40,7 +41,7 @@ struct VerilogDesign {
   struct File {
     std::string name;  // file name within the design directory
     std::vector<std::string> lines;
-    // The generator's tree of the file (datapath modules: attach_trees), which prints exactly
+    // The generator's tree of the file (attach_trees), which prints exactly
     // `lines`; item_lines[i] is the 0-based line of its item i.
     std::optional<vast::Module> tree;
     std::vector<std::size_t> item_lines;
@@ -57,7 +58,7 @@ VerilogDesign load_verilog_design(const std::filesystem::path& dir);
 // The file `name` from a tree: its printed lines, the tree and its item lines.
 VerilogDesign::File tree_file(std::string name, vast::Module tree);
 
-// Gives every datapath module of d (any *.v but mppi_accel.v) the generator's tree, rebuilt for
+// Gives every file of d (mppi_accel.v and its modules) the generator's tree, rebuilt for
 // the design's configuration (K, N, P and clock from its mppi_accel*_info.h, the other kernel
 // parameters hls::KernelParams' defaults, as rtl_gen/CMakeLists.txt generates it).
 // std::runtime_error when there is no info header, a module the generator does not make, or a
@@ -75,7 +76,8 @@ struct MutationSite {
   int stage = 0;          // the kernel stage it belongs to: 1 noise, 2 rollout/cost, 3 weight, 4 tail/update
   // Stable across runs and seeds: file:kind:target, the target a node name plus the change
   // (pipeline reads end in :early, :late or :dropped, so that a class of them can be globbed in
-  // mutation/equivalent.tsv) or, in mppi_accel.v, the change plus a hash of the original line.
+  // mutation/equivalent.tsv) or, in mppi_accel.v, the node's owner (the signal it defines, or
+  // instance.port) or mark plus the change, `#n` appended to the n-th repeat.
   std::string signature;
   std::string description;
   std::string mutated;    // the whole replacement line
@@ -83,6 +85,7 @@ struct MutationSite {
 
 // Every site of the design, in file and line order. Each differs from the original line and is
 // meant to be valid Verilog (the caller lints it: select_mutants' accept).
+// std::invalid_argument for a file without a tree (attach_trees).
 std::vector<MutationSite> find_mutation_sites(const VerilogDesign& d);
 
 struct MutantSelection {

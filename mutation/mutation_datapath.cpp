@@ -10,7 +10,7 @@
 #include <set>
 #include <string>
 
-#include "mutation/mutation_text.hpp"
+#include "mutation/mutation_sites.hpp"
 
 namespace mppi::rtl::mutation_detail {
 

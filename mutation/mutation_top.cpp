@@ -1,351 +1,249 @@
-// Mutant sites of the top level mppi_accel.v, by the statement shapes of its template
-// (accelerator.cpp): operators between signals, datapath constants, feedback taps and start
-// delays, valid and enable bits, memory and ap_memory addresses, FSM counts and transitions.
+// Mutant sites of the top level mppi_accel.v, found in its syntax tree (rtl_gen/codegen/accel_*.cpp)
+// by node kinds and the emitters' marks: operators between signals, the marked datapath
+// constants, feedback taps, loop start delays and the noise row offset, valid and enable bits
+// (marked wires, registers, ports and module in_valid connections, conditions on them), ap_memory
+// addresses and every memory index, FSM counts, counter steps and transitions. A site is the
+// item with one expression node changed, printed (Sites::add_item); its signature names the node
+// by its owner (the signal it defines, or instance.port) and the change, `#n` on a repeat.
 #include <algorithm>
-#include <cstdlib>
 #include <map>
 #include <set>
 #include <string>
 
-#include "mutation/mutation_text.hpp"
+#include "mutation/mutation_sites.hpp"
 
 namespace mppi::rtl::mutation_detail {
 
 namespace {
 
-struct TopInfo {
-  std::map<std::string, int> width;               // vectors and ports
-  std::map<std::string, int> high;                 // a vector's MSB index ([55:1] -> 55)
-  std::map<std::string, std::vector<int>> memory;  // array name -> dimensions
-  std::vector<std::string> states;                 // S_* in localparam order
+using vast::Expr;
+using vast::ExprKind;
+using vast::Item;
+using vast::ItemKind;
+using vast::RootContext;
+using vast::Slot;
+
+std::uint64_t top_of(int width) { return width >= 64 ? ~0ULL : (1ULL << width) - 1; }
+
+class TopSites {
+ public:
+  explicit TopSites(Sites& sites) : sites_(sites), m_(*sites.file().tree) { scan(); }
+
+  void all() {
+    for (std::size_t i = 0; i < m_.items.size(); ++i) {
+      const Item& it = m_.items[i];
+      if (it.kind == ItemKind::kLocalparam) continue;
+      if (it.kind == ItemKind::kDecl && readers_[it.decls.at(0).name] == 0) continue;  // waveform-only wires
+      vast::for_each_root(it, [&](const Expr& root, const RootContext& c) { this->root(i, root, c); });
+    }
+  }
+
+ private:
+  // Declared widths, memories, valid-like names, the FSM's states, and who reads what.
+  void scan() {
+    for (const auto& p : m_.ports) {
+      width_[p.name] = p.range ? p.range->msb - p.range->lsb + 1 : 1;
+      if (p.mark.role == "valid") valid_.insert(p.name);
+      if (p.mark.role == "address") address_.insert(p.name);
+    }
+    for (const Item& it : m_.items) {
+      if (it.kind == ItemKind::kLocalparam && it.mark.role == "fsm states")
+        for (const auto& e : it.params) states_.push_back(e.name);
+      if (it.kind != ItemKind::kDecl) continue;
+      for (const auto& d : it.decls) {
+        width_[d.name] = it.range ? it.range->msb - it.range->lsb + 1 : 1;
+        high_[d.name] = it.range ? it.range->msb : 0;
+        if (!d.dims.empty() && it.mark.role != "delay line") memory_[d.name] = d.dims;
+        if (it.mark.role == "valid") valid_.insert(d.name);
+      }
+    }
+    for (const Item& it : m_.items) {
+      std::set<std::string> read;
+      vast::for_each_root(it, [&](const Expr& r, const RootContext&) {
+        vast::for_each_node(r, [&](const Expr& e, std::size_t) {
+          if (e.kind == ExprKind::kRef) read.insert(e.text);
+        });
+      });
+      if (it.kind == ItemKind::kDecl)
+        for (const auto& d : it.decls) read.erase(d.name);
+      for (const auto& n : read) ++readers_[n];
+    }
+  }
+
+  // The signal a root defines or feeds, for signatures: a declared wire, an assigned signal,
+  // instance.port, or "if" for a condition.
+  static std::string owner(const Item& it, const RootContext& c) {
+    switch (c.slot) {
+      case Slot::kDeclInit: return c.decl->name;
+      case Slot::kAssignLhs:
+      case Slot::kAssignRhs: return vast::print(it.lhs);
+      case Slot::kLhs:
+      case Slot::kRhs: return base_name(c.stmts.back()->lhs);
+      case Slot::kConnection: return it.name + "." + c.connection->port;
+      case Slot::kIfCond: return "if";
+      default: return "other";
+    }
+  }
+  static std::string base_name(const Expr& e) {
+    const Expr* b = &e;
+    while (!b->args.empty() && (b->kind == ExprKind::kIndex || b->kind == ExprKind::kSlice)) b = &b->args[0];
+    return b->kind == ExprKind::kRef ? b->text : vast::print(e);
+  }
+  // Loop variables of the enclosing for statements (not addresses of the design).
+  static std::set<std::string> loop_vars(const RootContext& c) {
+    std::set<std::string> r;
+    for (const auto* s : c.stmts)
+      if (s->kind == vast::StmtKind::kFor) r.insert(s->var);
+    return r;
+  }
+
+  void add(std::size_t i, const RootContext& c, std::size_t node, Expr with, MutationKind k, const std::string& target,
+           const std::string& what) {
+    Item m = m_.items[i];
+    const Expr* root = nullptr;
+    vast::for_each_root(m_.items[i], [&](const Expr& e, const RootContext& rc) {
+      if (rc.index == c.index) root = &e;
+    });
+    vast::replace_root(m, c.index, vast::replace_node(*root, node, std::move(with)));
+    std::string sig = target;
+    // Appended, not "#" + ...: GCC 12 warns falsely (-Wrestrict) on that.
+    if (const int n = seen_[sig]++; n > 0) sig.append("#").append(std::to_string(n));
+    sites_.add_item(i, m, k, c.stage ? c.stage : 2, sig, what + " (" + owner(m_.items[i], c) + ")");
+  }
+  static Expr with_value(const Expr& lit, std::uint64_t v) { return vast::literal(lit.width, v, lit.base, lit.is_signed); }
+
+  void root(std::size_t i, const Expr& r, const RootContext& c) {
+    const Item& it = m_.items[i];
+    const std::string who = owner(it, c);
+    const bool loop = c.in_for();
+    const std::set<std::string> vars = loop_vars(c);
+    const bool transition = c.slot == Slot::kRhs && c.stmts.back()->lhs.is_ref("state") &&
+                            std::any_of(c.stmts.begin(), c.stmts.end(), [](const vast::Stmt* s) { return s->mark.role == "fsm"; });
+    // Whole-root sites: a valid bit stuck; an ap_memory address off by one.
+    const bool valid_root = (c.slot == Slot::kDeclInit || c.slot == Slot::kAssignRhs || c.slot == Slot::kRhs) && valid_.count(who);
+    if (valid_root || (c.slot == Slot::kConnection && r.mark.role == "valid"))
+      for (const bool v : {false, true}) {
+        const std::string name = c.slot == Slot::kConnection ? r.mark.target : who;
+        add(i, c, 0, vast::bit(v), MutationKind::kValid, name + "=" + vast::print(vast::bit(v)),
+            name + " stuck at " + (v ? "1" : "0"));
+      }
+    if (c.slot == Slot::kAssignRhs && address_.count(who))
+      for (const char* op : {"+", "-"})
+        add(i, c, 0, vast::binary(r, op, vast::dec(width_[who], 1)), MutationKind::kAddress,
+            who + op + "1", who + " " + op + " 1");
+
+    vast::for_each_node(r, [&](const Expr& e, std::size_t n) {
+      const Expr* rhs = e.args.size() == 2 ? &e.args[1] : nullptr;
+      const bool lit_rhs = rhs && rhs->kind == ExprKind::kLiteral;
+      // Operators between signals: + <-> -, < <-> > (a compare with a literal is an FSM count).
+      if (e.kind == ExprKind::kBinary && !loop && c.slot != Slot::kLhs) {
+        static const std::map<std::string, std::string> swap = {{"+", "-"}, {"-", "+"}, {"<", ">"}, {">", "<"}};
+        const auto s = swap.find(e.text);
+        if (s != swap.end() && !(lit_rhs && (e.text != "+" || rhs->value == 0))) {
+          Expr m = e;
+          m.text = s->second;
+          add(i, c, n, m, MutationKind::kOperator, who + ":" + e.text + "->" + s->second,
+              "'" + e.text + "' -> '" + s->second + "'");
+        }
+      }
+      // The marked datapath constants: one bit flipped.
+      if (e.kind == ExprKind::kLiteral && e.mark.role == "constant")
+        for (const int b : flip_window(e)) {
+          Expr m = e;
+          m.value ^= vast::u128{1} << b;
+          add(i, c, n, m, MutationKind::kConstant, e.mark.target + ":bit" + std::to_string(b),
+              "constant " + vast::print(e) + " -> " + vast::print(m));
+        }
+      pipeline(i, c, e, n);
+      // Conditions on valid bits stuck.
+      if (c.slot == Slot::kIfCond && e.kind == ExprKind::kRef && e.text.ends_with("_valid"))
+        for (const bool v : {false, true})
+          add(i, c, n, vast::bit(v), MutationKind::kValid, "if:" + e.text + "=" + vast::print(vast::bit(v)),
+              "condition " + e.text + " stuck at " + (v ? "1" : "0"));
+      address(i, c, e, n, vars);
+      // FSM and loop counts off by one: compares with a literal, counter steps.
+      if (e.kind == ExprKind::kBinary && lit_rhs && !loop && rhs->mark.role != "offset") {
+        const bool cmp = e.text == "==" || e.text == "<" || e.text == ">=";
+        const bool step = e.text == "+" && rhs->value != 0 && (c.slot == Slot::kRhs);
+        const std::uint64_t v = static_cast<std::uint64_t>(rhs->value);
+        if (cmp || step)
+          for (const int d : {-1, 1}) {
+            if ((d < 0 && v == 0) || (d > 0 && v == top_of(rhs->width))) continue;
+            Expr m = e;
+            m.args[1] = with_value(*rhs, v + d);
+            add(i, c, n, m, MutationKind::kFsm, who + ":" + (cmp ? e.text + std::to_string(v) : "step") + (d < 0 ? "-1" : "+1"),
+                std::string(cmp ? "count " + e.text + " " : "counter step ") + std::to_string(v) + " -> " + std::to_string(v + d));
+          }
+      }
+      // Transitions: state <= S_X goes to the next state instead.
+      if (transition && n == 0 && e.kind == ExprKind::kRef) {
+        const auto s = std::find(states_.begin(), states_.end(), e.text);
+        if (s != states_.end()) {
+          const std::string next = states_[static_cast<std::size_t>(s - states_.begin() + 1) % states_.size()];
+          add(i, c, n, vast::ref(next), MutationKind::kFsm, "next:" + e.text + "->" + next, "transition to " + e.text + " -> " + next);
+        }
+      }
+    });
+  }
+
+  // Pipeline alignment: a feedback tap one register short, a loop start delay one off, the noise
+  // row read's offset one off.
+  void pipeline(std::size_t i, const RootContext& c, const Expr& e, std::size_t n) {
+    const auto k = static_cast<int>(e.value);
+    if (e.kind == ExprKind::kNumber && e.mark.role == "tap" && k > 0)
+      add(i, c, n, vast::number(k - 1), MutationKind::kPipeline, "tap:" + e.mark.target + ":" + std::to_string(k - 1),
+          "feedback tap " + std::to_string(k) + " -> " + std::to_string(k - 1) + " (one register dropped)");
+    if (e.kind == ExprKind::kNumber && e.mark.role == "start")
+      for (const int d : {-1, 1})
+        if (k + d >= 1 && k + d <= high_[e.mark.target])
+          add(i, c, n, vast::number(k + d), MutationKind::kPipeline, "start:" + std::to_string(k) + "->" + std::to_string(k + d),
+              "loop start delay " + std::to_string(k) + " -> " + std::to_string(k + d) + " cycles");
+    if (e.kind == ExprKind::kLiteral && e.mark.role == "offset")
+      for (const int d : {-1, 1})
+        add(i, c, n, with_value(e, static_cast<std::uint64_t>(e.value) + d), MutationKind::kPipeline,
+            "offset:" + e.mark.target + (d < 0 ? "-1" : "+1"),
+            "noise row read offset " + std::to_string(k) + " -> " + std::to_string(k + d));
+  }
+
+  // A memory or register-file index one higher: a constant index the next element (the previous
+  // one at the top), an expression plus one in its own width (it wraps like the counter would).
+  void address(std::size_t i, const RootContext& c, const Expr& e, std::size_t n, const std::set<std::string>& vars) {
+    if (e.kind != ExprKind::kIndex) return;
+    std::size_t dim = 0;
+    const Expr* base = &e.args[0];
+    while (base->kind == ExprKind::kIndex) base = &base->args[0], ++dim;
+    if (base->kind != ExprKind::kRef || !memory_.count(base->text) || dim >= memory_[base->text].size()) return;
+    const Expr& idx = e.args[1];
+    Expr next;
+    if (idx.kind == ExprKind::kNumber) {
+      const auto k = static_cast<int>(idx.value);
+      next = vast::number(k + 1 < memory_[base->text][dim] ? k + 1 : k - 1);
+    } else if (idx.kind == ExprKind::kRef && vars.count(idx.text)) {
+      return;
+    } else {
+      const int w = idx.kind == ExprKind::kSlice ? idx.width - idx.lo + 1 : idx.kind == ExprKind::kRef ? width_[idx.text] : 0;
+      next = vast::binary(idx, "+", w > 0 ? vast::dec(w, 1) : vast::number(1));
+    }
+    Expr m = e;
+    m.args[1] = next;
+    const std::string mem = base->text + "[" + vast::print(idx) + "]";
+    add(i, c, n, m, MutationKind::kAddress, mem + (dim > 0 ? ":dim" + std::to_string(dim) : "") + "+1",
+        mem + " -> " + base->text + "[" + vast::print(next) + "]");
+  }
+
+  Sites& sites_;
+  const vast::Module& m_;
+  std::map<std::string, int> width_, high_, readers_, seen_;
+  std::map<std::string, std::vector<int>> memory_;  // arrays but the delay lines: dimensions
+  std::set<std::string> valid_, address_;
+  std::vector<std::string> states_;
 };
-
-TopInfo scan_top(const VerilogDesign::File& f) {
-  TopInfo info;
-  bool in_localparam = false;  // a localparam list may continue over lines up to its ';'
-  for (const auto& line : f.lines) {
-    std::string t = trim(line.substr(0, line.find("//")));
-    if (starts_with(t, "localparam") || in_localparam) {
-      in_localparam = t.find(';') == std::string::npos;
-      for (const auto p : find_all(t, "S_")) {
-        const std::size_t e = t.find_first_of(" =", p);
-        if (e != std::string::npos && t.compare(e, 3, " = ") == 0) info.states.push_back(t.substr(p, e - p));
-      }
-      continue;
-    }
-    bool declaration = false;
-    for (const char* kw : {"input wire ", "output wire ", "output reg ", "wire ", "reg "})
-      if (starts_with(t, kw)) {
-        t = t.substr(std::string(kw).size());
-        declaration = true;
-        break;
-      }
-    if (!declaration) continue;
-    if (starts_with(t, "signed ")) t = t.substr(7);
-    int hi = 0, w = 1;
-    if (starts_with(t, "[")) {
-      const auto c = t.find(':'), e = t.find(']');
-      if (c == std::string::npos || e == std::string::npos) continue;
-      hi = std::atoi(t.c_str() + 1);
-      w = hi - std::atoi(t.c_str() + c + 1) + 1;
-      t = trim(t.substr(e + 1));
-    }
-    std::size_t ne = 0;
-    while (ne < t.size() && ident_char(t[ne])) ++ne;
-    const std::string name = t.substr(0, ne);
-    if (name.empty()) continue;
-    // An array: "name [0:31][0:127];".
-    std::string rest = trim(t.substr(name.size()));
-    if (starts_with(rest, "[")) {
-      std::vector<int> dims;
-      for (std::size_t p = 0; (p = rest.find("[0:", p)) != std::string::npos; ++p) dims.push_back(std::atoi(rest.c_str() + p + 3) + 1);
-      info.memory[name] = dims;
-      continue;
-    }
-    // "a, b;" declares several of one width.
-    for (std::size_t p = 0; p < t.size();) {
-      std::size_t e = p;
-      while (e < t.size() && ident_char(t[e])) ++e;
-      if (e > p) info.width[t.substr(p, e - p)] = w, info.high[t.substr(p, e - p)] = hi;
-      if (e >= t.size() || t[e] != ',') break;
-      p = t.find_first_not_of(' ', e + 1);
-      if (p == std::string::npos) break;
-    }
-  }
-  return info;
-}
-
-// Which kernel stage a top-level line serves (the template's naming: sl_/nl_ seed and noise
-// loops, rl_/ro_ rollout, wc/nr weighting, wi/tail update).
-int top_stage(std::string_view code) {
-  const auto has = [&](std::string_view s) { return code.find(s) != std::string_view::npos; };
-  for (const char* w : {"tail_sent", "tail_out_valid", "un_rf", "wi", "S_all", "acc_all", "S_TREE", "S_TAIL", "S_WRITE",
-                        "S_DONE", "ap_done", "ap_idle", "ap_ready", "health", "weight_sum", "u0_steer", "u0_accel"})
-    if (has_word(code, w)) return 4;
-  for (const char* s : {"u_out_", "_ap_vld", "u_tail", "u_next_"})
-    if (has(s)) return 4;
-  for (const char* w : {"wc", "nr", "rd_valid", "wc_issue", "S_WEIGHT"})
-    if (has_word(code, w)) return 3;
-  for (const char* s : {"_weight", "_cq", "_nq", "_e_valid", "_S ", "_acc["})
-    if (has(s)) return 3;
-  for (const char* s : {"sl_", "nl_", "_seed", "_noise", "_state_", "_nmem", "seed_r", "step_r"})
-    if (has(s)) return 1;
-  return 2;
-}
-
-bool valid_like(const std::string& id) {
-  static const std::set<std::string> named = {"loading", "wc_issue", "cost_write", "ap_done", "ap_idle", "ap_ready"};
-  return ends_with(id, "_valid") || ends_with(id, "_ce0") || ends_with(id, "_we0") || ends_with(id, "_ap_vld") ||
-         named.count(id);
-}
-
-std::string short_code(std::string_view code) {
-  std::string t = trim(code);
-  return t.size() > 90 ? t.substr(0, 87) + "..." : t;
-}
-
-// An index one higher: a constant index the next element (the previous one at the top), an
-// expression plus one in its own width (so it wraps like the address counter would). Empty for
-// the for loops' own variables, which are not addresses of the design.
-std::string index_plus_one(const std::string& idx, int depth, const TopInfo& info) {
-  if (idx == "b" || idx == "s" || starts_with(idx, "s ")) return "";
-  if (idx.find_first_not_of("0123456789") == std::string::npos) {
-    const int k = std::stoi(idx);
-    return std::to_string(k + 1 < depth ? k + 1 : k - 1);
-  }
-  int w = 0;
-  if (const auto b = idx.find('['); b != std::string::npos && idx.back() == ']' && idx.find(':') != std::string::npos)
-    w = std::atoi(idx.c_str() + b + 1) - std::atoi(idx.c_str() + idx.find(':') + 1) + 1;
-  else if (info.width.count(idx))
-    w = info.width.at(idx);
-  return idx + (w > 0 ? " + " + std::to_string(w) + "'d1" : " + 1");
-}
 
 }  // namespace
 
 void top_sites(Sites& sites) {
-  const VerilogDesign::File& f = sites.file();
-  const TopInfo info = scan_top(f);
-  // How many lines read each identifier: a wire no other line reads (the waveform-only
-  // signals) is unobservable, and so is any mutation of it.
-  std::map<std::string, int> readers;
-  for (const auto& line : f.lines) {
-    std::set<std::string> ids;
-    const std::string_view code = std::string_view(line).substr(0, std::min(line.find("//"), line.size()));
-    for (std::size_t a = 0; a < code.size(); ++a) {
-      if (!ident_char(code[a]) || (a > 0 && ident_char(code[a - 1]))) continue;
-      std::size_t b = a;
-      while (b < code.size() && ident_char(code[b])) ++b;
-      ids.insert(std::string(code.substr(a, b - a)));
-      a = b;
-    }
-    for (const auto& id : ids) ++readers[id];
-  }
-  std::map<std::string, int> copies;  // identical lines (the lanes' shared wiring) get a copy number
-  bool in_state_case = false;
-  std::string lane;
-  for (std::size_t i = 0; i < f.lines.size(); ++i) {
-    const std::string& line = f.lines[i];
-    const std::size_t cend = std::min(line.find("//"), line.size());
-    const std::string_view code = std::string_view(line).substr(0, cend);
-    const std::string t = trim(code);
-    const int copy = copies[line]++;
-    if (starts_with(trim(line), "// ---- lane ")) lane = trim(line).substr(8, trim(line).find(':') - 8);
-    if (starts_with(trim(line), "// Running minimum")) lane.clear();
-    if (t.find("case (state)") != std::string::npos) in_state_case = true;
-    if (t == "endcase") in_state_case = false;
-    if (t.empty() || starts_with(t, "input ") || starts_with(t, "output ") || starts_with(t, "localparam") ||
-        starts_with(t, "module ") || ((starts_with(t, "reg ") || starts_with(t, "wire ")) && t.find(" = ") == std::string::npos))
-      continue;
-    if (starts_with(t, "wire ")) {
-      const std::string lhs = ident_before(code, code.find(" = "));
-      if (readers[lhs] < 2) continue;
-    }
-    const int stage = top_stage(code);
-    const std::string h = "@" + hash8(line) + (copy ? "." + std::to_string(copy) : "");
-    const std::string where = "'" + short_code(code) + "'" + (lane.empty() ? "" : " (" + lane + ")");
-    const bool loop = t.find("for (") != std::string::npos;
-    const auto add = [&](MutationKind k, const std::string& target, const std::string& what, std::string mutated) {
-      sites.add(i, k, stage, target + h, what + " in " + where, std::move(mutated));
-    };
-
-    // Operators between signals: + <-> -, < <-> > (a compare with a literal is an FSM count).
-    if (!loop) {
-      const std::pair<const char*, const char*> ops[] = {{" + ", " - "}, {" - ", " + "}, {" < ", " > "}, {" > ", " < "}};
-      for (const auto& [from, to] : ops) {
-        int occ = 0;
-        for (const auto p : find_all(code, from)) {
-          const auto lit = literal_at(code, p + 3);
-          if (lit && (std::string_view(from) != " + " || lit->value() == 0)) continue;
-          add(MutationKind::kOperator, std::string("op") + from[1] + std::to_string(occ++),
-              std::string("'") + from[1] + "' -> '" + to[1] + "'", spliced(line, p, 3, to));
-        }
-      }
-    }
-
-    // Constants of the datapath: the cost weights Q, the lane's trajectory stride and offset,
-    // the initial cost, the accumulators' reset values.
-    {
-      std::vector<Literal> lits;
-      const bool q = t.find("rl_final ?") != std::string::npos;
-      for (const auto& l : literals_in(code)) {
-        const std::string_view before = code.substr(0, l.pos);
-        const bool lane_k = t.find("_k = ") != std::string::npos && (ends_with(before, "* ") || ends_with(before, "+ "));
-        const bool cost0 = ends_with(before, ".cost(rl_t0 ? ");
-        const bool reset = (t.find("_S <= ") != std::string::npos || t.find("_acc[b] <= ") != std::string::npos) &&
-                           ends_with(before, "<= ");
-        if (q || lane_k || cost0 || reset) lits.push_back(l);
-      }
-      int occ = 0;
-      for (const auto& l : lits) {
-        for (const int b : flip_window(l)) {
-          Literal m = l;
-          m.bits[b] = !m.bits[b];
-          add(MutationKind::kConstant, "const" + std::to_string(occ) + ":bit" + std::to_string(b),
-              "constant " + render(l) + " -> " + render(m), spliced(line, l.pos, l.len, render(m)));
-        }
-        ++occ;
-      }
-    }
-
-    // Pipeline alignment: the feedback delay lines' taps, the loops' start delays, the noise
-    // row read's offset against the weight module's latency.
-    for (const auto p : find_all(code, "_dl[")) {
-      if (!starts_with(t, "assign ")) break;
-      const auto e = code.find(']', p);
-      const int k = std::atoi(line.c_str() + p + 4);
-      if (k > 0)
-        add(MutationKind::kPipeline, "tap" + std::to_string(k - 1),
-            "feedback tap " + std::to_string(k) + " -> " + std::to_string(k - 1) + " (one register dropped)",
-            spliced(line, p + 4, e - p - 4, std::to_string(k - 1)));
-    }
-    if (starts_with(t, "wire ") && t.find("_start = start_d[") != std::string::npos) {
-      const auto p = code.find("start_d[") + 8;
-      const auto e = code.find(']', p);
-      const int k = std::atoi(line.c_str() + p), hi = info.high.count("start_d") ? info.high.at("start_d") : k;
-      for (const int d : {-1, 1})
-        if (k + d >= 1 && k + d <= hi)
-          add(MutationKind::kPipeline, "start" + std::to_string(k + d),
-              "loop start delay " + std::to_string(k) + " -> " + std::to_string(k + d) + " cycles",
-              spliced(line, p, e - p, std::to_string(k + d)));
-    }
-    if (t.find("nr <= ") != std::string::npos)
-      for (const auto p : find_all(code, " >= ")) {
-        const auto l = literal_at(code, p + 4);
-        if (!l) continue;
-        for (const int d : {-1, 1})
-          add(MutationKind::kPipeline, "nr" + std::to_string(d),
-              "noise row read offset " + std::to_string(l->value()) + " -> " + std::to_string(l->value() + d),
-              spliced(line, l->pos, l->len, render(with_value(*l, l->value() + d))));
-      }
-
-    // Valid and enable bits stuck: their definitions, the modules' in_valid, the conditions.
-    {
-      std::string lhs;
-      std::size_t rhs = 0;
-      if (starts_with(t, "assign ") || starts_with(t, "wire ")) {
-        const auto eq = code.find(" = ");
-        if (eq != std::string_view::npos) lhs = ident_before(code, eq), rhs = eq + 3;
-      } else if (const auto nb = code.find(" <= "); nb != std::string_view::npos && ends_with(t, ";") &&
-                                                    t.find("if (") == std::string::npos) {
-        lhs = ident_before(code, nb), rhs = nb + 4;
-      }
-      if (!lhs.empty() && valid_like(lhs)) {
-        const auto semi = code.rfind(';');
-        for (const char* v : {"1'b0", "1'b1"})
-          add(MutationKind::kValid, lhs + "=" + v, lhs + " stuck at " + std::string(v).substr(3),
-              spliced(line, rhs, semi - rhs, v));
-      }
-      for (const auto p : find_all(code, ".in_valid(")) {
-        const auto e = matching(code, p + 9);
-        if (e == std::string_view::npos) continue;
-        for (const char* v : {"1'b0", "1'b1"})
-          add(MutationKind::kValid, "in_valid" + std::to_string(p) + "=" + v,
-              "module in_valid stuck at " + std::string(v).substr(3), spliced(line, p + 10, e - p - 10, v));
-      }
-      for (const auto p : find_all(code, "if (")) {
-        const auto e = matching(code, p + 3);
-        if (e == std::string_view::npos) continue;
-        const std::string_view cond = code.substr(p + 4, e - p - 4);
-        for (std::size_t a = 0; a < cond.size(); ++a) {
-          if (!ident_char(cond[a]) || (a > 0 && ident_char(cond[a - 1]))) continue;
-          std::size_t b = a;
-          while (b < cond.size() && ident_char(cond[b])) ++b;
-          const std::string id(cond.substr(a, b - a));
-          if (ends_with(id, "_valid"))
-            for (const char* v : {"1'b0", "1'b1"})
-              add(MutationKind::kValid, "if:" + id + "=" + v, "condition " + id + " stuck at " + std::string(v).substr(3),
-                  spliced(line, p + 4 + a, id.size(), v));
-          a = b;
-        }
-      }
-    }
-
-    // Addresses off by one: the ap_memory address outputs and every register-file or memory
-    // index (not the delay lines' or the loops' own variables).
-    if (starts_with(t, "assign ") && t.find("_address0 = ") != std::string::npos) {
-      const auto eq = code.find(" = ") + 3, semi = code.rfind(';');
-      const std::string port = ident_before(code, eq - 3);
-      const std::string w = std::to_string(info.width.count(port) ? info.width.at(port) : 32);
-      for (const char* op : {" + ", " - "})
-        add(MutationKind::kAddress, port + op[1] + "1", port + std::string(op) + "1",
-            spliced(line, semi, 0, std::string(op) + w + "'d1"));
-    }
-    for (const auto& [mem, dims] : info.memory) {
-      if (ends_with(mem, "_dl")) continue;
-      for (const auto p : find_word(code, mem)) {
-        std::size_t open = p + mem.size();
-        for (std::size_t dim = 0; dim < dims.size() && open < code.size() && code[open] == '['; ++dim) {
-          const auto close = matching(code, open);
-          if (close == std::string_view::npos) break;
-          const std::string idx(code.substr(open + 1, close - open - 1));
-          const std::string repl = index_plus_one(idx, dims[dim], info);
-          if (!repl.empty())
-            add(MutationKind::kAddress, mem + "[" + idx + "]" + std::to_string(dim) + "@" + std::to_string(p),
-                mem + "[" + idx + "] -> " + mem + "[" + repl + "]", spliced(line, open + 1, idx.size(), repl));
-          open = close + 1;
-        }
-      }
-    }
-
-    // FSM and loop counts off by one: compares with a literal, counter steps, transitions.
-    if (!loop && t.find("nr <= ") == std::string::npos) {
-      for (const char* cmp : {" == ", " < ", " >= "})
-        for (const auto p : find_all(code, cmp)) {
-          const auto l = literal_at(code, p + std::string_view(cmp).size());
-          if (!l) continue;
-          const std::uint64_t v = l->value(), top = l->width >= 64 ? ~0ULL : (1ULL << l->width) - 1;
-          for (const int d : {-1, 1}) {
-            if ((d < 0 && v == 0) || (d > 0 && v == top)) continue;
-            add(MutationKind::kFsm, "cmp" + std::to_string(p) + (d < 0 ? "-1" : "+1"),
-                "count " + trim(cmp) + " " + std::to_string(v) + " -> " + std::to_string(v + d),
-                spliced(line, l->pos, l->len, render(with_value(*l, v + d))));
-          }
-        }
-      if (code.find(" <= ") != std::string_view::npos)
-        for (const auto p : find_all(code, " + ")) {
-          const auto l = literal_at(code, p + 3);
-          if (!l || l->value() == 0) continue;
-          for (const int d : {-1, 1})
-            add(MutationKind::kFsm, "step" + std::to_string(p) + (d < 0 ? "-1" : "+1"),
-                "counter step " + std::to_string(l->value()) + " -> " + std::to_string(l->value() + d),
-                spliced(line, l->pos, l->len, render(with_value(*l, l->value() + d))));
-        }
-    }
-    if (in_state_case && !info.states.empty())
-      for (const auto p : find_all(code, "state <= S_")) {
-        const std::size_t b = p + 9;
-        std::size_t e = b;
-        while (e < code.size() && ident_char(code[e])) ++e;
-        const std::string s(code.substr(b, e - b));
-        const auto it = std::find(info.states.begin(), info.states.end(), s);
-        if (it == info.states.end()) continue;
-        const std::string next = info.states[(it - info.states.begin() + 1) % info.states.size()];
-        add(MutationKind::kFsm, "next:" + s + "->" + next, "transition to " + s + " -> " + next,
-            spliced(line, b, s.size(), next));
-      }
-  }
+  if (!sites.file().tree) throw std::invalid_argument("mutation: " + sites.file().name + " has no syntax tree");
+  TopSites(sites).all();
 }
-
 
 }  // namespace mppi::rtl::mutation_detail

@@ -1,5 +1,5 @@
-// The mutant generator (mutation/mutation.hpp): on a hand-built datapath tree and hand-written
-// lines of the top level's shapes, each kind's exact rewrite; on the generated paper design, every kind and
+// The mutant generator (mutation/mutation.hpp): on hand-built trees of the datapath emitter's and
+// the top level's shapes, each kind's exact rewrite; on the generated paper design, every kind and
 // stage present, a deterministic choice per seed, each mutant one changed line of one file,
 // unique signatures, rejected sites replaced.
 #include <gtest/gtest.h>
@@ -55,30 +55,35 @@ const char* kDatapath = R"(module weight (
 endmodule
 )";
 
-const char* kTop = R"(module mppi_accel (
-  input wire ap_clk,
-  output wire [4:0] u_out_address0
-);
-  localparam [1:0] S_IDLE = 2'd0, S_LOAD = 2'd1,
-                   S_DONE = 2'd2;
-  reg [1:0] state;
-  reg [5:0] wi;
-  reg [18:0] un_rf [0:31];
-  wire loading = state == S_LOAD && wi < 6'd32;
-  assign u_out_address0 = wi[4:0];
-  always @(posedge ap_clk) begin
-    case (state)
-      S_LOAD: begin
-        wi <= wi + 6'd1;
-        if (wi == 6'd31) state <= S_DONE;
-      end
-      default: state <= S_IDLE;
-    endcase
-  end
-  wire [18:0] word = loading ? un_rf[wi[4:0]] : 19'd0;
-  weight l0_weight (.clk(ap_clk), .in_valid(loading), .a(word[7:0]), .out_valid(), .e());
-endmodule
-)";
+// A few items of each shape the top level's emitters build, marked as they mark them.
+vast::Module top_tree() {
+  using namespace mppi::rtl::vast;
+  Module m;
+  m.name = "mppi_accel";
+  m.ports = {{Direction::kInput, NetKind::kWire, std::nullopt, "ap_clk", {}},
+             {Direction::kOutput, NetKind::kWire, bits(5), "u_out_address0", {"address", "u_out_address0", "", -1}}};
+  const Expr wi = ref("wi"), state = ref("state");
+  Stmt fsm = case_(state, {CaseItem{{ref("S_LOAD")}, {assign(wi, add(wi, dec(6, 1))), if_(eq(wi, dec(6, 31)), {assign(state, ref("S_DONE"))})}, 0},
+                           CaseItem{{}, {assign(state, ref("S_IDLE"))}, 0}});
+  m.items = {
+      localparam(bits(2), {{"S_IDLE", dec(2, 0), false}, {"S_LOAD", dec(2, 1), false}, {"S_DONE", dec(2, 2), true}})
+          .with_mark({"fsm states", "state", "", -1}),
+      reg("state", bits(2)),
+      reg("wi", bits(6)),
+      reg("un_rf", bits(19), {32}),
+      wire("loading", std::nullopt, land(eq(state, ref("S_LOAD")), lt(wi, dec(6, 32)))).with_mark({"valid", "loading", "", -1}),
+      continuous(ref("u_out_address0"), slice(wi, 4, 0)),
+      always_ff("ap_clk", {block({std::move(fsm).with_mark({"fsm", "state", "", -1})})}),
+      wire("word", bits(19), ternary(ref("loading"), index(ref("un_rf"), slice(wi, 4, 0)), dec(19, 0))),
+      instance("weight", "l0_weight",
+               {{"clk", ref("ap_clk")},
+                {"in_valid", ref("loading").with_mark({"valid", "l0_weight.in_valid", "", -1})},
+                {"a", slice(ref("word"), 7, 0)},
+                {"out_valid", ref("w_valid")},
+                {"e", ref("w_e")}}),
+  };
+  return m;
+}
 
 // kDatapath as the emitter's tree: the node wires and register copies marked as
 // verilog_emitter.hpp marks them (the datapath sites are found in the tree).
@@ -127,12 +132,12 @@ vast::Module datapath_tree() {
 
 VerilogDesign small_design() {
   const fs::path d = temp_dir("small");
-  write(d / "mppi_accel.v", kTop);
+  write(d / "mppi_accel.v", vast::print(top_tree()));
   write(d / "weight.v", kDatapath);
   write(d / "mppi_accel_small_info.h", "struct mppi_accel_small_info {};\n");
   VerilogDesign r = load_verilog_design(d);
   for (auto& f : r.files)
-    if (f.name == "weight.v") f = tree_file("weight.v", datapath_tree());
+    f = f.name == "weight.v" ? tree_file("weight.v", datapath_tree()) : tree_file("mppi_accel.v", top_tree());
   return r;
 }
 
@@ -199,8 +204,9 @@ TEST(Mutation, TopLevelRewrites) {
             "wire [18:0] word = loading ? un_rf[wi[4:0] + 5'd1] : 19'd0;");
   EXPECT_EQ(mutated(s, "mppi_accel.v:fsm:next:S_DONE->S_IDLE"), "if (wi == 6'd31) state <= S_IDLE;");
   EXPECT_EQ(mutated(s, "mppi_accel.v:valid:loading=1'b1"), "wire loading = 1'b1;");
-  EXPECT_EQ(mutated(s, "mppi_accel.v:valid:in_valid"), "weight l0_weight (.clk(ap_clk), .in_valid(1'b0), .a(word[7:0]), .out_valid(), .e());");
-  EXPECT_EQ(mutated(s, "mppi_accel.v:operator:op+0"), "wi <= wi - 6'd1;");
+  EXPECT_EQ(mutated(s, "mppi_accel.v:valid:l0_weight.in_valid=1'b0"),
+            "weight l0_weight (.clk(ap_clk), .in_valid(1'b0), .a(word[7:0]), .out_valid(w_valid), .e(w_e));");
+  EXPECT_EQ(mutated(s, "mppi_accel.v:operator:wi:+->-"), "wi <= wi - 6'd1;");
   std::set<std::string> fsm;
   for (const auto& m : s)
     if (m.kind == MutationKind::kFsm) fsm.insert(trimmed(m.mutated));
@@ -220,7 +226,7 @@ TEST(Mutation, DatapathsNeedTheGeneratorsTrees) {
   // Without a tree a datapath module has no sites to find; with an info header but files the
   // generator did not write, attach_trees refuses.
   const fs::path d = temp_dir("foreign");
-  write(d / "mppi_accel.v", kTop);
+  write(d / "mppi_accel.v", vast::print(top_tree()));
   write(d / "weight.v", kDatapath);
   EXPECT_THROW(find_mutation_sites(load_verilog_design(d)), std::invalid_argument);
   EXPECT_THROW(load_generated_design(d), std::runtime_error);  // no info header

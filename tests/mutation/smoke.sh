@@ -8,7 +8,7 @@ mppi=$1 rtl=$2 build=$3 work=$4
 mkdir -p "$work"
 # ccache (when installed) keeps the Verilator runtime and unchanged model files between runs.
 command -v ccache >/dev/null && export OBJCACHE=ccache CCACHE_DIR=${CCACHE_DIR:-$work/ccache}
-sigs=("weight.v:operator:weight_sub_n2" "mppi_accel.v:address:u_out_address0+1@*" "mppi_accel.v:fsm:next:S_TREE->S_TAIL@*")
+sigs=("weight.v:operator:weight_sub_n2" "mppi_accel.v:address:u_out_address0+1" "mppi_accel.v:fsm:next:S_TREE->S_TAIL")
 select=()
 for s in "${sigs[@]}"; do select+=(--select "$s"); done
 "$mppi" mutate --rtl "$rtl" --out "$work/mutants" "${select[@]}"
