@@ -1,0 +1,67 @@
+// Internals of the mutant generator (mutation.hpp): the per-file site collector and the helpers
+// the site finders of the datapath modules (mutation_datapath.cpp) and of the top level
+// (mutation_top.cpp) share. Both work on the generator's syntax trees.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mutation/mutation.hpp"
+#include "rtl_gen/codegen/vast.hpp"
+
+namespace mppi::rtl::mutation_detail {
+
+std::string trim(std::string_view s);
+bool starts_with(std::string_view s, std::string_view p);
+bool ends_with(std::string_view s, std::string_view p);
+// The bits of a sized literal worth flipping: the top eight significant bits and the one above
+// (a flip far below the precision used is an equivalent mutant by construction; those tell
+// nothing).
+std::vector<int> flip_window(const vast::Expr& literal);
+
+// Collects the sites of one file.
+class Sites {
+ public:
+  Sites(const VerilogDesign::File& f, std::vector<MutationSite>& out) : f_(f), out_(out) {}
+  void add(std::size_t index, MutationKind k, int stage, const std::string& target, const std::string& what,
+           std::string mutated) {
+    if (mutated == f_.lines[index]) return;
+    MutationSite s;
+    s.file = f_.name;
+    s.line = index + 1;
+    s.kind = k;
+    s.stage = stage;
+    s.signature = f_.name + ":" + std::string(kind_name(k)) + ":" + target;
+    s.description = what;
+    s.mutated = std::move(mutated);
+    out_.push_back(std::move(s));
+  }
+  // Item `item` of the file's tree replaced by `mutated`, which must print as the same lines but
+  // one (std::logic_error otherwise): the site is that line.
+  void add_item(std::size_t item, const vast::Item& mutated, MutationKind k, int stage, const std::string& target,
+                const std::string& what) {
+    const std::vector<std::string> before = vast::print_item(f_.tree->items.at(item), 2), after = vast::print_item(mutated, 2);
+    std::size_t changed = before.size();
+    for (std::size_t j = 0; j < before.size() && j < after.size(); ++j)
+      if (before[j] != after[j]) {
+        if (changed != before.size()) throw std::logic_error("mutation: a site changes two lines of " + f_.name);
+        changed = j;
+      }
+    if (before.size() != after.size()) throw std::logic_error("mutation: a site changes the line count of " + f_.name);
+    if (changed == before.size()) return;
+    add(f_.item_lines.at(item) + changed, k, stage, target, what, after[changed]);
+  }
+  const VerilogDesign::File& file() const { return f_; }
+
+ private:
+  const VerilogDesign::File& f_;
+  std::vector<MutationSite>& out_;
+};
+
+// The sites of a datapath module (one line per IR node) and of the top level mppi_accel.v.
+void datapath_sites(Sites& sites);
+void top_sites(Sites& sites);
+
+}  // namespace mppi::rtl::mutation_detail
