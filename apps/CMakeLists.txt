@@ -23,7 +23,9 @@ add_library(mppi_testbench
 )
 target_include_directories(mppi_testbench PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mppi_testbench PUBLIC mppi_csim mppi_uvm_lite mppi_accel_loader OpenMP::OpenMP_CXX Threads::Threads
-                      PRIVATE nlohmann_json::nlohmann_json)
+                      PRIVATE nlohmann_json::nlohmann_json mppi_common)
+# The SAIF header's VERSION (mppi regress --saif).
+target_compile_definitions(mppi_testbench PRIVATE MPPI_VERSION="${PROJECT_VERSION}")
 
 # The `mppi` command-line program: one executable, one file per subcommand.
 add_executable(mppi

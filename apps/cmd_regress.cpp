@@ -61,8 +61,11 @@ void register_regress(CLI::App& app) {
   cmd->add_option("--fail-trace-format", o->r.fail_trace_format, "vcd or fst, for --trace-on-fail")->capture_default_str();
   cmd->add_option("--trace", o->r.trace, "trace the first selected test into this file: .vcd or .fst (the extension "
                                          "picks the format), with a GTKWave view .gtkw beside it");
-  cmd->add_option("--trace-from", o->r.trace_from, "first traced cycle (of that test's run)");
-  cmd->add_option("--trace-to", o->r.trace_to, "last traced cycle");
+  auto* from = cmd->add_option("--trace-from", o->r.trace_from, "first traced cycle (of that test's run)");
+  auto* to = cmd->add_option("--trace-to", o->r.trace_to, "last traced cycle");
+  cmd->add_option("--saif", o->r.saif, "switching activity (SAIF 2.0, for Vivado's read_saif or ci/energy.sh) of the "
+                                       "first selected test over --trace-from..--trace-to, by default its first "
+                                       "transaction (ap_start to ap_done)");
   cmd->add_option("--trace-depth", o->r.trace_depth, "hierarchy levels traced (0: all)")->capture_default_str();
   cmd->add_flag("--coverage", o->r.coverage,
                 "RTL code coverage (the design's coverage plugin, -DMPPI_RTL_COVERAGE=ON): <out>/coverage_rtl.dat");
@@ -71,7 +74,8 @@ void register_regress(CLI::App& app) {
   // overridden by arguments appended after them (ci/regress.sh).
   for (CLI::Option* opt : cmd->get_options())
     if (opt->get_expected_max() == 1) opt->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-  cmd->callback([o, seed, gap] {
+  cmd->callback([o, seed, gap, from, to] {
+    o->r.trace_window_set = from->count() > 0 || to->count() > 0;
     parse_shard(o->shard, o->r.shard, o->r.shards);
     if (gap->count() || o->no_mix) o->r.start_mix = false;
     o->r.random_params = profile(o->random_profile);

@@ -163,3 +163,12 @@ endif()
 mppi_test(test_latency_model SOURCES test_latency_model.cpp LIBS mppi_rtl_gen)
 include(bad_input.cmake)
 include(mutation.cmake)
+# Switching activity and energy per control step (issue 10 item 6): the SAIF library on a
+# hand-written VCD (test_saif), `mppi regress --saif` end to end on the ci design, and the energy
+# estimate (ci/energy.py) on that SAIF with the ci design's Yosys map.
+mppi_test(test_saif SOURCES test_saif.cpp LIBS mppi_common)
+if(verilator_FOUND)
+  add_test(NAME Reports.SaifActivity
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reports/saif_check.sh $<TARGET_FILE:mppi>
+                   ${PROJECT_SOURCE_DIR}/vectors/transactions_ci ${CMAKE_CURRENT_BINARY_DIR}/saif_check)
+endif()

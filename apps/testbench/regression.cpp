@@ -194,6 +194,8 @@ vl::AccelInfo resolve_design(const RegressionOptions& o, const Params& params, s
   if (!ext.empty() && (ext == ".fst") != info.fst)
     throw std::invalid_argument(design + " writes " + (info.fst ? "FST" : "VCD") + " traces; name the trace " +
                                 (info.fst ? ".fst" : ".vcd"));
+  if (!o.saif.empty() && info.fst)
+    throw std::invalid_argument("--saif: " + design + " writes FST traces; the activity is read from a VCD model");
   if (info.K && (info.K != params.K || info.N != params.N))
     throw std::runtime_error("design '" + info.design + "' is built for " + sizes(info.K, info.N) + ", the vectors in " +
                              o.vectors + " have " + sizes(params.K, params.N));
@@ -204,6 +206,19 @@ void check_trace_options(const RegressionOptions& o) {
   if (o.fail_trace_format != "vcd" && o.fail_trace_format != "fst")
     throw std::invalid_argument("--fail-trace-format " + o.fail_trace_format + ": vcd or fst");
   if (o.trace_depth < 0) throw std::invalid_argument("--trace-depth must be at least 1 (0: all levels)");
+  if (!o.saif.empty()) {
+    if (!o.trace.empty() && fs::path(o.trace).extension() == ".fst")
+      throw std::invalid_argument("--saif needs the VCD model; name --trace *.vcd, or leave --trace out");
+    if (o.trace_window_set && o.trace_from > o.trace_to)
+      throw std::invalid_argument("--trace-from " + std::to_string(o.trace_from) + " is after --trace-to " +
+                                  std::to_string(o.trace_to) + ": the window is empty");
+    const bool existed = fs::exists(o.saif);
+    {
+      std::ofstream probe(o.saif, std::ios::app);
+      if (!probe) throw std::runtime_error("--saif " + o.saif + ": cannot write the file (does its directory exist?)");
+    }
+    if (!existed) fs::remove(o.saif);
+  }
   if (o.trace.empty()) return;
   const std::string ext = fs::path(o.trace).extension().string();
   if (ext != ".vcd" && ext != ".fst")
@@ -261,7 +276,12 @@ RegressionSummary run_regression(const RegressionOptions& o_in, std::ostream& ou
   write_reports(o, info, results, a);
   print_summary(o, info, a, out);
   for (const auto& r : results)
+    if (!r.saif.empty())
+      out << "regress: switching activity (SAIF 2.0, for an energy estimate: ci/energy.sh) " << r.saif << "\n";
+  for (const auto& r : results) {
     if (!r.trace_error.empty()) throw std::runtime_error(r.trace_error);
+    if (!r.saif_error.empty()) throw std::runtime_error(r.saif_error);
+  }
   return a.summary;
 }
 

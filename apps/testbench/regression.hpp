@@ -43,6 +43,9 @@ struct RegressionOptions {
   std::string trace;             // trace the first selected file (.vcd or .fst: the format) ...
   std::uint64_t trace_from = 0, trace_to = std::numeric_limits<std::uint64_t>::max();  // ... over these cycles
   int trace_depth = 0;           // hierarchy levels traced, 0: all
+  bool trace_window_set = false; // trace_from or trace_to given (else --saif takes the first transaction)
+  std::string saif;              // switching activity (SAIF 2.0) of the first selected file over the trace
+                                 // window, or its first transaction (ap_start to ap_done) when none is set
   bool coverage = false;         // RTL code coverage (the design's _cov plugin): <out>/coverage_rtl.dat
   bool list = false;             // print the selected tests and stop
   bool rerun_failed = false;     // select the tests that failed in <out>/transactions.csv

@@ -28,6 +28,7 @@ struct TestInput {
 struct TraceWindow {
   std::string file;
   std::uint64_t from = 0, to = 0;
+  bool view = true;  // a GTKWave view beside the file
 };
 
 // One test's outcome, as the worker left it.
@@ -42,6 +43,8 @@ struct FileResult {
   std::string trace;  // the failure trace written, if any (its view: vl::gtkw_path)
   std::uint64_t trace_from = 0, trace_to = 0;
   std::string trace_error;    // a --trace that wrote nothing (the window past the end)
+  std::string saif;           // the SAIF written (--saif, the first test only): its summary line
+  std::string saif_error;     // why it could not be written
   std::string coverage_file;  // this test's Verilator coverage counters (--coverage)
   std::string design;
   std::string setup;          // its start/idle mix (TestSetup::describe)

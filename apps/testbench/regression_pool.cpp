@@ -2,10 +2,12 @@
 // tests spread over o.jobs threads, one progress line per finished test, and the rerun of a
 // failing test with a trace window around its first failing transaction.
 #include <omp.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -16,6 +18,8 @@
 #include "apps/csim/csim_controller.hpp"
 #include "apps/testbench/regression_parts.hpp"
 #include "apps/testbench/test_setup.hpp"
+#include "common/atomic_file.hpp"
+#include "common/saif.hpp"
 #include "uvm_lite/test.hpp"
 
 namespace mppi::tb {
@@ -42,7 +46,11 @@ class FileTest final : public uvm::Test {
     std::vector<std::string> args;
     if (setup.x_seed) args = vl::x_random_args(*setup.x_seed);
     model_ = vl::load_accel_model(vl::accel_plugin_path(design_), args);
-    if (trace_) model_->trace_window(trace_->file, trace_->from, trace_->to, {o_.trace_depth, vl::mppi_accel_view()});
+    if (trace_) {
+      vl::TraceOptions t{o_.trace_depth, std::nullopt};
+      if (trace_->view) t.view = vl::mppi_accel_view();
+      model_->trace_window(trace_->file, trace_->from, trace_->to, t);
+    }
     clock_ = std::make_unique<AccelClock>(*model_);
     const hls::KernelParams kp = kernel_params(input_.file.params, model_->info().lanes());
     env_ = std::make_unique<AccelEnvironment>(*model_, *clock_, reports(), kp, AccelEnvironment::Config{o_.watchdog, true});
@@ -150,6 +158,66 @@ void rerun_with_trace(const RegressionOptions& o, const std::string& design, con
   r.trace_to = w.to;
 }
 
+// The switching activity of the first test as SAIF: a rerun (cycle-identical, as for the failure
+// trace) tracing a temporary VCD beside the SAIF from one cycle before the window, so every bit's
+// value at the window's start is known and a clock's first edge inside it counts; the VCD is
+// converted over exactly the window's cycles [from, to] (times from x period to (to + 1) x period)
+// and the SAIF written whole (write_file_atomic), the VCD removed.
+void write_saif_of(const RegressionOptions& o, const std::string& design, const vl::AccelInfo& info,
+                   const TestInput& input, FileResult& r) {
+  std::uint64_t from = o.trace_from, to = o.trace_to;
+  if (!o.trace_window_set) {
+    const TransactionRecord* first = nullptr;
+    for (const auto& t : r.records)
+      if (t.completed) {
+        first = &t;
+        break;
+      }
+    if (!first || first->timing.done <= first->timing.start) {
+      r.saif_error = "--saif " + o.saif + ": " + input.name +
+                     " completed no transaction to take the window from (give --trace-from and --trace-to)";
+      return;
+    }
+    from = first->timing.start;
+    to = first->timing.done - 1;
+  }
+  to = std::min(to, r.cycles);
+  if (from > to) {
+    r.saif_error = "--saif " + o.saif + ": nothing written, the window " + std::to_string(from) + ".." +
+                   std::to_string(o.trace_to) + " is past the end of " + input.name + " (cycles 0.." +
+                   std::to_string(r.cycles) + ")";
+    return;
+  }
+  const std::string vcd = o.saif + ".tmp." + std::to_string(::getpid()) + ".vcd";
+  const auto t0 = Clock::now();
+  try {
+    const FileResult rerun = run_file(o, design, input, TraceWindow{vcd, from > 0 ? from - 1 : 0, to, false});
+    if (!rerun.trace_error.empty()) throw std::runtime_error(rerun.trace_error);
+    // The harness's period (model_harness.hpp, set_clock_mhz) in the trace's time unit.
+    const double unit = saif::vcd_timescale_seconds(vcd);
+    const auto half = std::max<long long>(std::llround(1.0 / unit / (info.clock_mhz * 1e6) / 2), 1);
+    const std::uint64_t period = 2 * static_cast<std::uint64_t>(half);
+    const std::uint64_t vcd_bytes = fs::file_size(vcd);
+    const saif::Activity a = saif::read_vcd_file(vcd, saif::Window{from * period, (to + 1) * period});
+    const std::string text = saif::write_saif(a, {"mppi_accel", "", "mppi-rtl", "mppi regress", MPPI_VERSION});
+    fs::remove(vcd);
+    write_file_atomic(o.saif, text);
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "%s: cycles %llu..%llu of %s (%llu cycles, DURATION %llu x %s), %zu nets in %zu bits; %.1f MB, "
+                  "from a %.1f MB VCD in %.1f s",
+                  o.saif.c_str(), static_cast<unsigned long long>(from), static_cast<unsigned long long>(to),
+                  input.name.c_str(), static_cast<unsigned long long>(to - from + 1),
+                  static_cast<unsigned long long>(a.duration()), a.timescale.c_str(), a.nets, a.bits.size(),
+                  static_cast<double>(text.size()) / 1e6, static_cast<double>(vcd_bytes) / 1e6, seconds_since(t0));
+    r.saif = line;
+  } catch (const std::exception& e) {
+    std::error_code ec;
+    fs::remove(vcd, ec);
+    r.saif_error = std::string("--saif ") + o.saif + ": " + e.what();
+  }
+}
+
 void print_progress(std::ostream& out, std::size_t done, std::size_t total, const FileResult& r, double elapsed) {
   std::size_t pass = 0;
   for (const auto& t : r.records) pass += !failed(r, t);
@@ -162,6 +230,7 @@ void print_progress(std::ostream& out, std::size_t done, std::size_t total, cons
   if (!r.trace.empty())
     out << "          trace: " << r.trace << " (cycles " << r.trace_from << ".." << r.trace_to << "), view "
         << vl::gtkw_path(r.trace) << "\n";
+  if (!r.saif.empty()) out << "          saif: " << r.saif << "\n";
   out << std::flush;
 }
 
@@ -199,6 +268,7 @@ std::vector<FileResult> run_pool(const RegressionOptions& o, const std::string& 
       FileResult r = run_file(o, design, tests[i], trace, o.coverage);
       if (r.errors && o.stop_on_first_failure) stop = true;
       if (r.errors && o.trace_on_fail) rerun_with_trace(o, design, info, tests[i], r);
+      if (!o.saif.empty() && i == 0) write_saif_of(o, design, info, tests[i], r);
       const std::size_t done = ++finished;
       if (!o.quiet) {
         const std::lock_guard<std::mutex> lock(print);
