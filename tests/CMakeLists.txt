@@ -164,9 +164,15 @@ mppi_test(test_latency_model SOURCES test_latency_model.cpp LIBS mppi_rtl_gen)
 include(bad_input.cmake)
 include(mutation.cmake)
 # Switching activity and energy per control step (issue 10 item 6): the SAIF library on a
-# hand-written VCD (test_saif), `mppi regress --saif` end to end on the ci design, and the energy
-# estimate (ci/energy.py) on that SAIF with the ci design's Yosys map.
+# hand-written VCD (test_saif), the energy estimate's arithmetic (ci/energy.py) on a hand-made
+# fixture with known answers, and `mppi regress --saif` end to end on the ci design.
 mppi_test(test_saif SOURCES test_saif.cpp LIBS mppi_common)
+find_program(MPPI_PYTHON3 python3)
+if(MPPI_PYTHON3)
+  add_test(NAME Energy.EstimateArithmetic
+           COMMAND ${MPPI_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/energy/energy_check.py ${PROJECT_SOURCE_DIR}/ci/energy.py
+                   ${CMAKE_CURRENT_SOURCE_DIR}/energy ${CMAKE_CURRENT_BINARY_DIR}/energy_check)
+endif()
 if(verilator_FOUND)
   add_test(NAME Reports.SaifActivity
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reports/saif_check.sh $<TARGET_FILE:mppi>
