@@ -311,13 +311,20 @@ def resources(synth_dir, top, modules, rtl_texts):
             r_reg = ratio(m.reg_bits(False), s.reg_bits(False))
             r_mem = ratio(m.reg_bits(True), s.reg_bits(True))
             r_mul = ratio(len(m.muls), len(s.muls))
-            for k, r in (("lut", r_reg), ("ff", r_reg), ("carry", r_reg), ("lutram", r_mem), ("bram", r_mem), ("dsp", r_mul)):
+            # Memories the map built from FFs (FFs beyond the register bits) scale with the memory
+            # bits, the rest with the register bits; the LUTs in the same proportion (their read
+            # multiplexers).
+            ff_mem = min(s.reg_bits(True), max(0.0, c["ff"] - s.reg_bits(False)))
+            w = ff_mem / c["ff"] if c["ff"] else 0.0
+            r_ff = (1 - w) * r_reg + w * (r_mem if w else 0.0)
+            for k, r in (("lut", r_ff), ("ff", r_ff), ("carry", r_ff), ("lutram", r_mem), ("bram", r_mem), ("dsp", r_mul)):
                 if c[k]:
                     if math.isnan(r):
                         fail(name + ": cannot scale its " + k + " count (none in the synthesized RTL)")
                     c[k] *= r
-            notes.append("%s: RTL differs from the synthesized one, counts scaled (registers x%.2f, memory x%.2f, "
-                         "multipliers x%.2f)" % (name, r_reg, r_mem, r_mul))
+            notes.append("%s: RTL differs from the synthesized one, counts scaled: FF and LUT x%.2f (register bits "
+                         "x%.2f, memory bits x%.2f, %.0f%% of the map's FFs hold memory), LUTRAM/BRAM x%.2f, DSP "
+                         "x%.2f" % (name, r_ff, r_reg, r_mem, 100 * w, r_mem, r_mul))
         for k in total:
             total[k] += c[k] * count
 
@@ -357,7 +364,7 @@ def estimate(saif, synth, rtl, clock="ap_clk"):
     iface_enable = sum(v.get("T1", 0) for v in ce.values()) / int(header["DURATION"])  # memory-cycles per cycle
     out = {"label": "ESTIMATE (not a measurement): energy per control step from simulated switching activity "
                     "and public per-resource coefficients",
-           "saif": saif, "design": design, "cycles": cycles, "period_ns": period * 1e9, "latency_us": duration * 1e6,
+           "saif": saif, "design": design, "rtl": rtl, "synth": synth, "cycles": cycles, "period_ns": period * 1e9, "latency_us": duration * 1e6,
            "toggle_rate": rate, "rtl_bits": {c: a["bits"] for c, a in acc.items()},
            "resources": n, "instances": instances, "notes": notes,
            "interface_memories": sorted(ce), "interface_enable_per_cycle": iface_enable, "sets": {}}
@@ -380,8 +387,8 @@ def estimate(saif, synth, rtl, clock="ap_clk"):
 def markdown(r):
     lines = []
     n, rate = r["resources"], r["toggle_rate"]
-    lines.append("Energy per control step: ESTIMATE for design %s, one transaction of %d cycles at %.3f ns "
-                 "(%.3f us), from %s" % (r["design"], r["cycles"], r["period_ns"], r["latency_us"], r["saif"]))
+    lines.append("Energy per control step: ESTIMATE for %s (top %s), one transaction of %d cycles at %.3f ns "
+                 "(%.3f us), from %s" % (r["rtl"], r["design"], r["cycles"], r["period_ns"], r["latency_us"], r["saif"]))
     lines.append("")
     lines.append("| class (estimate) | count (map) | toggle rate (SAIF) | low (uJ) | nominal (uJ) | high (uJ) |")
     lines.append("|---|---|---|---|---|---|")
