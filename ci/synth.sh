@@ -9,15 +9,18 @@
 #           7-series cell delays only (+/xilinx/cells_sim.v) and `sta` knows no placement or
 #           routing: an open estimate of the logic delay, not Vivado sign-off.
 # Usage: ci/synth.sh [--lanes P] [--profile NAME] [--period NS] [--timing] [--modules LIST]
-#                    [--no-top] [--check]
+#                    [--no-top] [--check] [--parts]
 #   --modules seed,weight   only these modules (default: seed noise rollout weight tail)
 #   --no-top                skip the whole accelerator (its flattened synthesis is the slow part)
 #   --check                 exit 1 when a timed module's worst path exceeds the period
+#   --parts                 instead of the flattened whole design, the top level's own logic with
+#                           the datapath modules as black boxes (mppi_accel.own.stat): with the
+#                           modules' stats, the parts ci/energy.sh adds up per instance
 # Tables in $OUT/synth.md (OUT default build/synth).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-LANES=4 PROFILE=paper PERIOD=5 TIMING=0 TOP=1 CHECK=0 MODULES="seed noise rollout weight tail"
-usage() { echo "synth.sh: $1 (usage: ci/synth.sh [--lanes P] [--profile NAME] [--period NS] [--timing] [--modules LIST] [--no-top] [--check])" >&2; exit 2; }
+LANES=4 PROFILE=paper PERIOD=5 TIMING=0 TOP=1 CHECK=0 PARTS=0 MODULES="seed noise rollout weight tail"
+usage() { echo "synth.sh: $1 (usage: ci/synth.sh [--lanes P] [--profile NAME] [--period NS] [--timing] [--modules LIST] [--no-top] [--check] [--parts])" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --lanes) [ $# -ge 2 ] || usage "--lanes needs a value"; LANES=$2; shift 2 ;;
@@ -27,6 +30,7 @@ while [ $# -gt 0 ]; do
     --timing) TIMING=1; shift ;;
     --no-top) TOP=0; shift ;;
     --check) CHECK=1; shift ;;
+    --parts) PARTS=1; shift ;;
     *) usage "unknown option $1" ;;
   esac
 done
@@ -68,7 +72,7 @@ model_ns() {  # the generator's predicted register-to-register arrival of a data
 }
 row() {  # row NAME AREA... [TIMING...]: one table line
   local name=$1 lut=$2 ff=$3 dsp=$4 b36=$5 b18=$6 secs=$7
-  if [ "$TIMING" = 1 ]; then
+  if [ "$TIMING" = 1 ] && [ -n "${8:-}" ]; then
     IFS=$'\t' read -r _ ps start end luts muxf carry dsps tsecs <<< "$8"
     awk -v n="$name" -v l="$lut" -v f="$ff" -v d="$dsp" -v b="$b36" -v h="$b18" -v ps="$ps" -v s="$start" -v e="$end" \
         -v lv="$luts LUT + $muxf MUXF + $carry CARRY4 + $dsps DSP" -v model="$(model_ns "$name")" 'BEGIN {
@@ -102,6 +106,19 @@ for m in $MODULES; do
   if [ -n "$t" ] && [ "$(cut -f2 <<< "$t")" -gt "$period_ps" ]; then over+=" $m"; fi
   echo "synth: $m done" >&2
 done
+if [ "$PARTS" = 1 ]; then
+  # The top level alone: the modules read as black boxes (-lib), the hierarchy kept.
+  libs=""
+  for m in seed noise rollout weight tail; do libs+=" $OUT/rtl/$m.v"; done
+  start=$(date +%s)
+  (ulimit -v "${MEMLIMIT_KB:-16000000}"; yosys -q -l "$OUT/mppi_accel.own.log" -p "read_verilog -sv -lib $libs; read_verilog -sv $OUT/rtl/mppi_accel.v; synth_xilinx -family xcup -top mppi_accel; stat" >/dev/null) ||
+    { echo "synth.sh: mppi_accel (top level only): synthesis failed (see $OUT/mppi_accel.own.log)" >&2; exit 1; }
+  last_stat "$OUT/mppi_accel.own.log" > "$OUT/mppi_accel.own.stat"
+  s=$OUT/mppi_accel.own.stat
+  row "top only" "$(count '^(LUT[1-6]|SRL16E|SRLC32E|RAM[0-9]+[A-Z0-9]*)$' "$s")" "$(count '^FD[A-Z]*$' "$s")" \
+      "$(count '^DSP48E2$' "$s")" "$(count '^RAMB36E2$' "$s")" "$(count '^RAMB18E2$' "$s")" "$(( $(date +%s) - start ))" "" >> "$OUT/synth.md"
+  TOP=0
+fi
 if [ "$TOP" = 1 ]; then
   files=$(ls "$OUT"/rtl/*.v | tr '\n' ' ')
   a=$(area mppi_accel mppi_accel $files)
