@@ -8,7 +8,8 @@ add_dependencies(test_mutation rtl_accel)  # the generated paper design it mutat
 find_program(MPPI_MUTATION_VERILATOR verilator)
 if(MPPI_MUTATION_VERILATOR)
   add_test(NAME Mutation.Smoke
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mutation/smoke.sh $<TARGET_FILE:mppi> ${MPPI_RTL_ACCEL_DIR}/accel_paper
-                   ${PROJECT_SOURCE_DIR}/verilator/build_accel_plugin.sh ${CMAKE_CURRENT_BINARY_DIR}/mutation_smoke)
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mutation/smoke.sh $<TARGET_FILE:mppi> ${MPPI_RTL_ACCEL_DIR}/accel_ci
+                   ${PROJECT_SOURCE_DIR}/verilator/build_accel_plugin.sh ${CMAKE_CURRENT_BINARY_DIR}/mutation_smoke
+                   ${PROJECT_SOURCE_DIR}/vectors/transactions_ci)
   set_tests_properties(Mutation.Smoke PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 endif()

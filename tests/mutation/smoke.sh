@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Mutation.Smoke: three fixed mutants of different kinds and files (an operator in weight.v, an
 # ap_memory address and an FSM transition in mppi_accel.v), each built (-O0, shallow trace: the
-# fastest build) and run through a short regression, which must fail on each.
-#   smoke.sh MPPI RTL_DIR BUILD_ACCEL_PLUGIN WORK_DIR
+# fastest build) and run through a short regression, which must fail on each. The ci design
+# (K = 64, P = 2): its plugins build in a fraction of the paper design's time.
+#   smoke.sh MPPI RTL_DIR BUILD_ACCEL_PLUGIN WORK_DIR VECTORS_DIR
 set -euo pipefail
-mppi=$1 rtl=$2 build=$3 work=$4
+mppi=$1 rtl=$2 build=$3 work=$4 vectors=$5
 mkdir -p "$work"
 # ccache (when installed) keeps the Verilator runtime and unchanged model files between runs.
 command -v ccache >/dev/null && export OBJCACHE=ccache CCACHE_DIR=${CCACHE_DIR:-$work/ccache}
@@ -18,7 +19,7 @@ check() {  # the plugin of mutant $1, then the regression: exit 1 (a failed chec
   "$build" --rtl "$work/mutants/$id" --out "$work/$id.so" --design "$id" --opt -O0 --trace-depth 1 --jobs 1 --quiet \
     --work "$work/$id.work" || { echo "smoke: $id: plugin build failed" >&2; return 1; }
   rm -rf "$work/$id.work"
-  "$mppi" regress --design "$work/$id.so" --tests 2 --transactions 3 --out "$work/$id.regress" -q >"$work/$id.txt" 2>&1 || rc=$?
+  "$mppi" regress --design "$work/$id.so" --vectors "$vectors" --tests 2 --transactions 3 --out "$work/$id.regress" -q >"$work/$id.txt" 2>&1 || rc=$?
   if [ "$rc" -ne 1 ]; then
     echo "smoke: $id ($(sed -n "$(( 10#${id#m} + 2 ))p" "$work/mutants/mutants.tsv" | cut -f2)): regress exit $rc, expected 1 (killed)" >&2
     return 1
