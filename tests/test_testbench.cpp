@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -76,8 +77,12 @@ TEST(Testbench, PaperRegressionSubsetPasses) {
   const tb::RegressionSummary s = tb::run_regression(o, log);
   EXPECT_TRUE(s.pass) << log.str();
   EXPECT_EQ(s.transactions, 60u);
-  // Every latency is the generated FSM's count (2358 at paper).
-  EXPECT_NE(slurp(out + "/cosim.txt").find("|      2358|    2358.0|      2358|"), std::string::npos) << slurp(out + "/cosim.txt");
+  // Every latency is the generated FSM's count (2440 at paper, from the design's info header).
+  const long long cycles = vl::load_accel_model(vl::accel_plugin_path("paper"))->info().cycles;
+  EXPECT_EQ(cycles, 2440);
+  char row[64];
+  std::snprintf(row, sizeof row, "|%10lld|%10.1f|%10lld|", cycles, static_cast<double>(cycles), cycles);
+  EXPECT_NE(slurp(out + "/cosim.txt").find(row), std::string::npos) << row << "\n" << slurp(out + "/cosim.txt");
 }
 
 // Random initial values (--x-initial unique) under five seeds: the same outputs and the same
