@@ -202,6 +202,23 @@ vl::AccelInfo resolve_design(const RegressionOptions& o, const Params& params, s
   return info;
 }
 
+// A --trace-from / --trace-to window that holds no cycle.
+void check_window(const RegressionOptions& o) {
+  if (o.trace_from > o.trace_to)
+    throw std::invalid_argument("--trace-from " + std::to_string(o.trace_from) + " is after --trace-to " +
+                                std::to_string(o.trace_to) + ": the window is empty");
+}
+
+// `path` (the value of `option`) can be written: checked before anything runs, leaving no file.
+void check_writable(const std::string& option, const std::string& path) {
+  const bool existed = fs::exists(path);
+  {
+    std::ofstream probe(path, std::ios::app);
+    if (!probe) throw std::runtime_error(option + " " + path + ": cannot write the file (does its directory exist?)");
+  }
+  if (!existed) fs::remove(path);
+}
+
 void check_trace_options(const RegressionOptions& o) {
   if (o.fail_trace_format != "vcd" && o.fail_trace_format != "fst")
     throw std::invalid_argument("--fail-trace-format " + o.fail_trace_format + ": vcd or fst");
@@ -209,29 +226,15 @@ void check_trace_options(const RegressionOptions& o) {
   if (!o.saif.empty()) {
     if (!o.trace.empty() && fs::path(o.trace).extension() == ".fst")
       throw std::invalid_argument("--saif needs the VCD model; name --trace *.vcd, or leave --trace out");
-    if (o.trace_window_set && o.trace_from > o.trace_to)
-      throw std::invalid_argument("--trace-from " + std::to_string(o.trace_from) + " is after --trace-to " +
-                                  std::to_string(o.trace_to) + ": the window is empty");
-    const bool existed = fs::exists(o.saif);
-    {
-      std::ofstream probe(o.saif, std::ios::app);
-      if (!probe) throw std::runtime_error("--saif " + o.saif + ": cannot write the file (does its directory exist?)");
-    }
-    if (!existed) fs::remove(o.saif);
+    if (o.trace_window_set) check_window(o);
+    check_writable("--saif", o.saif);
   }
   if (o.trace.empty()) return;
   const std::string ext = fs::path(o.trace).extension().string();
   if (ext != ".vcd" && ext != ".fst")
     throw std::invalid_argument("--trace " + o.trace + ": unknown trace format '" + ext + "' (name it .vcd or .fst)");
-  if (o.trace_from > o.trace_to)
-    throw std::invalid_argument("--trace-from " + std::to_string(o.trace_from) + " is after --trace-to " +
-                                std::to_string(o.trace_to) + ": the window is empty");
-  const bool existed = fs::exists(o.trace);
-  {
-    std::ofstream probe(o.trace, std::ios::app);
-    if (!probe) throw std::runtime_error("--trace " + o.trace + ": cannot write the file (does its directory exist?)");
-  }
-  if (!existed) fs::remove(o.trace);
+  check_window(o);
+  check_writable("--trace", o.trace);
 }
 
 RegressionSummary run_regression(const RegressionOptions& o_in, std::ostream& out) {

@@ -41,7 +41,7 @@ PassStats compare_by_difference(Graph& g) {
     }
     const Node& sub = g.node(diff[i]);
     const auto s = static_cast<std::size_t>(sub.id);
-    if (s > i) {  // the sub comes later: build it here (its operands are the comparison's)
+    if (s > i && !early[s]) {  // the sub comes later: build it here, once (its operands are the comparison's)
       rw.copy(sub);
       early[s] = true;
     }
@@ -51,8 +51,7 @@ PassStats compare_by_difference(Graph& g) {
     zero_proto.name = n.name + "_zero";
     const int zero = rw.to().clone(zero_proto, {});
     const int d = rw.mapped(sub.id);
-    Node test = n;
-    rw.map(n.id, rw.to().clone(test, n.op == Op::kLe ? std::vector<int>{zero, d} : std::vector<int>{d, zero}));
+    rw.map(n.id, rw.to().clone(n, n.op == Op::kLe ? std::vector<int>{zero, d} : std::vector<int>{d, zero}));
     ++st.rewrites;
   }
   g = rw.finish();

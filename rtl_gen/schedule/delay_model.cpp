@@ -41,15 +41,19 @@ double compare_ns(const Graph& g, int a, int b, const DelayModel& m) {
 // Every user of node `id`, looking through wiring (resizes that only truncate or wrap, scale_pow2,
 // constant shifts), is a multiply: Yosys then packs the register after the product into those
 // DSPs' input registers (AREG / BREG), not into the producing DSP's MREG.
+bool is_wiring(const Graph& g, const Node& n) {
+  if (n.op == Op::kScalePow2 || n.op == Op::kShl || n.op == Op::kShr) return true;
+  if (n.op != Op::kResize) return false;
+  const ResizePlan p = plan_resize(g, n.id);
+  return !p.round_bit && !p.saturates();
+}
+
 bool feeds_only_multiplies(const Graph& g, int id) {
   bool any = false;
   for (const Node& u : g.nodes()) {
     if (std::find(u.operands.begin(), u.operands.end(), id) == u.operands.end()) continue;
-    const bool wiring = u.op == Op::kScalePow2 || u.op == Op::kShl || u.op == Op::kShr ||
-                        (u.op == Op::kResize && !plan_resize(g, u.id).round_bit && !plan_resize(g, u.id).saturates());
-    if (u.op == Op::kMul) any = true;
-    else if (!wiring || !feeds_only_multiplies(g, u.id)) return false;
-    else any = true;
+    if (u.op != Op::kMul && !(is_wiring(g, u) && feeds_only_multiplies(g, u.id))) return false;
+    any = true;
   }
   return any;
 }
