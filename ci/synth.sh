@@ -14,8 +14,12 @@
 #   --no-top                skip the whole accelerator (its flattened synthesis is the slow part)
 #   --check                 exit 1 when a timed module's worst path exceeds the period
 #   --parts                 instead of the flattened whole design, the top level's own logic with
-#                           the datapath modules as black boxes (mppi_accel.own.stat): with the
-#                           modules' stats, the parts ci/energy.sh adds up per instance
+#                           the datapath modules as black boxes (mppi_accel.own.stat), and the
+#                           whole design as that plus each module's map times its instances in
+#                           mppi_accel.v (hierarchical synthesis: no optimisation across modules);
+#                           the parts ci/energy.sh adds up per instance
+# A module whose generated Verilog is byte for byte the one last synthesized into $OUT (its hash
+# is kept beside its map) is not synthesized again: its row says "reused".
 # Tables in $OUT/synth.md (OUT default build/synth).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -34,12 +38,14 @@ while [ $# -gt 0 ]; do
     *) usage "unknown option $1" ;;
   esac
 done
+[ "$PARTS" = 1 ] && MODULES="seed noise rollout weight tail"  # the whole design needs them all
 for m in $MODULES; do
   case "$m" in seed|noise|rollout|weight|tail) ;; *) usage "--modules: unknown module '$m' (seed, noise, rollout, weight, tail)" ;; esac
 done
 [ -n "${MPPI:-}" ] || { ci/setup.sh >/dev/null; MPPI=${BUILD_DIR:-build}/apps/mppi; }
 OUT=${OUT:-${BUILD_DIR:-build}/synth}
 mkdir -p "$OUT"
+run_start=$(date +%s)
 "$MPPI" rtl-gen --profile "$PROFILE" --lanes "$LANES" --period "$PERIOD" --out "$OUT/rtl" > "$OUT/rtl_gen.txt"
 period_ps=$(awk -v p="$PERIOD" 'BEGIN { printf "%d", p * 1000 + 0.5 }')
 
@@ -49,17 +55,31 @@ last_stat() {  # the last statistics block of a Yosys log (logs of the whole des
 count() {  # count CELLTYPE-regex STAT: sum of the matching cells in Yosys' final stat
   awk -v re="$1" '/Number of cells/ {seen=1} seen && $1 ~ re {s += $2} END {print s+0}' "$2"
 }
-area() {  # area NAME TOP FILES...: "LUT FF DSP BRAM36 BRAM18 seconds"
+cells() {  # cells STAT: "LUT FF DSP BRAM36 BRAM18" of a map
+  echo "$(count '^(LUT[1-6]|SRL16E|SRLC32E|RAM[0-9]+[A-Z0-9]*)$' "$1") $(count '^FD[A-Z]*$' "$1")" \
+       "$(count '^DSP48E2$' "$1") $(count '^RAMB36E2$' "$1") $(count '^RAMB18E2$' "$1")"
+}
+area() {  # area NAME TOP FILES...: "LUT FF DSP BRAM36 BRAM18 seconds" (seconds "reused": an unchanged module)
   local name=$1 top=$2; shift 2
-  local reads="" f start
+  local reads="" f start hash
+  hash=$(cat "$@" | sha256sum | cut -d' ' -f1)
+  if [ -s "$OUT/$name.stat" ] && [ "$(cat "$OUT/$name.hash" 2>/dev/null)" = "$hash" ]; then
+    echo "$(cells "$OUT/$name.stat") reused"
+    return
+  fi
+  rm -f "$OUT/$name.hash"
   for f in "$@"; do reads+="read_verilog -sv $f; "; done
   start=$(date +%s)
   (ulimit -v "${MEMLIMIT_KB:-16000000}"; yosys -q -l "$OUT/$name.log" -p "$reads synth_xilinx -family xcup -flatten -top $top; stat" >/dev/null) ||
     { echo "synth.sh: $name: synthesis failed (see $OUT/$name.log)" >&2; exit 1; }
   last_stat "$OUT/$name.log" > "$OUT/$name.stat"
-  echo "$(count '^(LUT[1-6]|SRL16E|SRLC32E|RAM[0-9]+[A-Z0-9]*)$' "$OUT/$name.stat") $(count '^FD[A-Z]*$' "$OUT/$name.stat")" \
-       "$(count '^DSP48E2$' "$OUT/$name.stat") $(count '^RAMB36E2$' "$OUT/$name.stat") $(count '^RAMB18E2$' "$OUT/$name.stat")" \
-       "$(( $(date +%s) - start ))"
+  echo "$hash" > "$OUT/$name.hash"
+  echo "$(cells "$OUT/$name.stat") $(( $(date +%s) - start ))"
+}
+shares() {  # shares LUT FF DSP BRAM36 BRAM18: one line, the xczu9eg's capacity
+  awk -v l="$1" -v f="$2" -v d="$3" -v b="$4" -v h="$5" 'BEGIN {
+    printf "LUT %.1f%%, FF %.1f%%, DSP %.1f%%, BRAM %.1f%% (BRAM36 + BRAM18 / 2 of 912)\n",
+           100 * l / 274080, 100 * f / 548160, 100 * d / 2520, 100 * (b + h / 2) / 912 }'
 }
 timing() {  # timing NAME TOP FILES...: the row of ci/synth/sta.sh (tab-separated)
   local name=$1; shift
@@ -79,7 +99,7 @@ row() {  # row NAME AREA... [TIMING...]: one table line
       m = model > 0 ? sprintf("%.3f (%+.0f%%)", model, 100 * (model - ps / 1000) / (ps / 1000)) : "-"
       printf "| %-10s | %7d | %7d | %4d | %3d+%-3d | %6.3f | %6.1f | %-14s | %-32s | %s -> %s |\n", n, l, f, d, b, h, ps / 1000, 1e6 / ps, m, lv, s, e }'
   else
-    printf "| %-10s | %7d | %7d | %4d | %3d+%-3d | %5d |\n" "$name" "$lut" "$ff" "$dsp" "$b36" "$b18" "$secs"
+    printf "| %-10s | %7d | %7d | %4d | %3d+%-3d | %7s |\n" "$name" "$lut" "$ff" "$dsp" "$b36" "$b18" "$secs"
   fi
 }
 header() {
@@ -114,9 +134,20 @@ if [ "$PARTS" = 1 ]; then
   (ulimit -v "${MEMLIMIT_KB:-16000000}"; yosys -q -l "$OUT/mppi_accel.own.log" -p "read_verilog -sv -lib $libs; read_verilog -sv $OUT/rtl/mppi_accel.v; synth_xilinx -family xcup -top mppi_accel; stat" >/dev/null) ||
     { echo "synth.sh: mppi_accel (top level only): synthesis failed (see $OUT/mppi_accel.own.log)" >&2; exit 1; }
   last_stat "$OUT/mppi_accel.own.log" > "$OUT/mppi_accel.own.stat"
-  s=$OUT/mppi_accel.own.stat
-  row "top only" "$(count '^(LUT[1-6]|SRL16E|SRLC32E|RAM[0-9]+[A-Z0-9]*)$' "$s")" "$(count '^FD[A-Z]*$' "$s")" \
-      "$(count '^DSP48E2$' "$s")" "$(count '^RAMB36E2$' "$s")" "$(count '^RAMB18E2$' "$s")" "$(( $(date +%s) - start ))" "" >> "$OUT/synth.md"
+  read -r total <<< "$(cells "$OUT/mppi_accel.own.stat")"
+  row "top only" $total "$(( $(date +%s) - start ))" "" >> "$OUT/synth.md"
+  # The whole design: the top level's own cells plus each module's times its instances.
+  instances=""
+  for m in seed noise rollout weight tail; do
+    [ -s "$OUT/$m.stat" ] || { echo "synth.sh: --parts needs every module's map; $m was not synthesized" >&2; exit 1; }
+    n=$(grep -cE "^\s+$m [A-Za-z_][A-Za-z0-9_]* \(" "$OUT/rtl/mppi_accel.v" || true)
+    instances+=" $m x $n,"
+    read -r -a add <<< "$(cells "$OUT/$m.stat")"
+    read -r -a sum <<< "$total"
+    total="$(( sum[0] + n * add[0] )) $(( sum[1] + n * add[1] )) $(( sum[2] + n * add[2] )) $(( sum[3] + n * add[3] )) $(( sum[4] + n * add[4] ))"
+  done
+  row "whole" $total "$(( $(date +%s) - run_start ))" "" >> "$OUT/synth.md"
+  { echo; echo "mppi_accel on the xczu9eg (hierarchical: top level +${instances%,}; seconds: the whole run): $(shares $total)"; } >> "$OUT/synth.md"
   TOP=0
 fi
 if [ "$TOP" = 1 ]; then
@@ -129,8 +160,8 @@ if [ "$TOP" = 1 ]; then
   {
     echo
     awk -v l="$lut" -v f="$ff" -v d="$dsp" -v b="$b36" -v h="$b18" 'BEGIN {
-      printf "mppi_accel on the xczu9eg: LUT %.1f%%, FF %.1f%%, DSP %.1f%%, BRAM %.1f%% (BRAM36 + BRAM18 / 2 of 912)\n",
-             100 * l / 274080, 100 * f / 548160, 100 * d / 2520, 100 * (b + h / 2) / 912 }'
+  echo
+  echo "mppi_accel on the xczu9eg: $(shares "$lut" "$ff" "$dsp" "$b36" "$b18")"
   } >> "$OUT/synth.md"
 fi
 cat "$OUT/synth.md"

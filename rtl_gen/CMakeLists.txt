@@ -84,9 +84,11 @@ add_custom_target(rtl_datapaths ALL DEPENDS ${_rtl_stamps})
 # The top level mppi_accel (accelerator.hpp) with its modules, at 5 ns: rtl/accel_ci (K = 64,
 # N = 8, P = 2, the ci profile's sizes) and rtl/accel_paper (K = 512, N = 16, P = 4); other
 # kernel parameters are hls::KernelParams' defaults. Suffix _ci / _paper names the info header.
+# rtl/accel_odd (K = 60, N = 8, P = 4: K/P = 15 odd, so one weighting reader per lane) is only
+# linted (tests/): the other designs have two.
 set(MPPI_RTL_ACCEL_DIR ${CMAKE_BINARY_DIR}/rtl)
 set(_accel_stamps "")
-foreach(cfg IN ITEMS "ci;64;8;2" "paper;512;16;4")
+foreach(cfg IN ITEMS "ci;64;8;2" "paper;512;16;4" "odd;60;8;4")
   list(GET cfg 0 tag)
   list(GET cfg 1 k)
   list(GET cfg 2 n)

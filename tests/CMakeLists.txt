@@ -123,7 +123,7 @@ endif()
 # The top level mppi_accel (rtl_gen/codegen/accelerator.hpp, written into MPPI_RTL_ACCEL_DIR by the
 # target rtl_accel): lint with both tools (any output fails), and the Verilated module against
 # the C simulation (test_rtl_accel, on the plugins of verilator/).
-foreach(tag IN ITEMS ci paper)
+foreach(tag IN ITEMS ci paper odd)
   set(d ${MPPI_RTL_ACCEL_DIR}/accel_${tag})
   mppi_rtl_lint(mppi_accel_${tag} mppi_accel ${d}/mppi_accel.v ${d}/seed.v ${d}/noise.v ${d}/rollout.v ${d}/weight.v ${d}/tail.v)
 endforeach()

@@ -11,9 +11,9 @@ TEST(LatencyModel, PhasesAtHandComputedDepths) {
   const LatencyModel m = predict_latency(512, 16, 4, d);
   EXPECT_EQ(m.G, 32);  // the smallest G >= 27 that divides K / P = 128 wastes no slot
   EXPECT_EQ(m.groups, 4);
-  EXPECT_EQ(m.load, 4 * 16 + 2);
+  EXPECT_EQ(m.load, 2);  // the loops start with the load (L_seed + L_noise >= 4)
   EXPECT_EQ(m.rollout, 4 * 32 * 16 + 6 + 27 + 22);
-  EXPECT_EQ(m.weighting, 128 + 12 + 1 + 2);
+  EXPECT_EQ(m.weighting, 128 / 2 + 12 + 2 + 2);  // two readers per lane, their sum, the tree
   EXPECT_EQ(m.update, 18 + 32 + 2);
   EXPECT_EQ(m.total, m.load + m.rollout + m.weighting + m.update);
   EXPECT_DOUBLE_EQ(m.target, 1.25 * 2048 + 160 + 200);
@@ -34,4 +34,9 @@ TEST(LatencyModel, LanesScaleAndDepthLimitsUtilisation) {
   EXPECT_EQ(thin.G, 27);
   EXPECT_LT(thin.lane_utilisation, 8.0 / 27.0 + 0.01);
   EXPECT_THROW(predict_latency(512, 16, 3, d), std::invalid_argument);
+}
+
+TEST(LatencyModel, ShortSeedAndNoiseDelayTheLoopsUntilTheFirstWords) {
+  const ModuleDepths d{1, 2, 22, 12, 18};
+  EXPECT_EQ(predict_latency(512, 16, 4, d).load, 2 + 1);
 }

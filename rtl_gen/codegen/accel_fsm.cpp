@@ -34,11 +34,11 @@ Section phase_fsm(const Layout& l) {
              {if_(ref("ap_start"), {assign(ref("seed_r"), ref("seed")).with_stage(1), assign(ref("step_r"), ref("step")).with_stage(1),
                                     assign(la, dec(la_w, 0)), go("S_LOAD")})},
              2),
-       phase("S_LOAD", {assign(la, add(la, dec(la_w, 1))), if_(ref("roll_start"), {go("S_ROLL")})}, 2),
+       phase("S_LOAD", {assign(la, add(la, dec(la_w, 1))), if_(eq(la, dec(la_w, 4ULL * l.N)), {go("S_ROLL")})}, 2),
        phase("S_ROLL", {if_(ref("ro_last"), {assign(wc, dec(wc_w, 0)).with_stage(3), go("S_WEIGHT")})}, 2),
        phase("S_WEIGHT",
              {assign(wc, add(wc, dec(wc_w, 1))),
-              if_(eq(wc, dec(wc_w, static_cast<u128>(l.per_lane + l.depths.weight))), {go("S_TREE")})},
+              if_(eq(wc, dec(wc_w, static_cast<u128>(l.weighting_end))), {go("S_TREE")})},
              3),
        phase("S_TREE", {block({assign(ref("tail_sent"), bit(false)), go("S_TAIL")})}, 4),
        phase("S_TAIL", {assign(ref("tail_sent"), bit(true)), if_(ref("tail_out_valid"), std::move(capture))}, 4),
@@ -49,7 +49,7 @@ Section phase_fsm(const Layout& l) {
           blank()};
 }
 
-Section waveform_view(const Layout&, std::size_t& lint_waivers) {
+Section waveform_view(const Layout& l, std::size_t& lint_waivers) {
   const char* states[] = {"IDLE", "LOAD", "ROLL", "WEIGHT", "TREE", "TAIL", "WRITE"};
   const int column = 26;  // under the first condition
   Expr name = string_literal("DONE");
@@ -67,7 +67,7 @@ Section waveform_view(const Layout&, std::size_t& lint_waivers) {
       wire("phase_name", bits(48), std::move(name)),
       wire("stage1_noise", std::nullopt, ref("l0_noise_valid")),
       wire("stage2_rollout", std::nullopt, ref("rl_valid")),
-      wire("stage3_weight", std::nullopt, ref("l0_e_valid")),
+      wire("stage3_weight", std::nullopt, ref(reader_name(l, "l0_e_valid", 0))),
       wire("stage4_update", std::nullopt,
            binary(binary(eq(ref("state"), ref("S_TREE")), "||", eq(ref("state"), ref("S_TAIL"))), "||",
                   eq(ref("state"), ref("S_WRITE")))),

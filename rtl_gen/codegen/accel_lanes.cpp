@@ -80,21 +80,49 @@ Section lane_rollout(const Layout& l, int lane, const Modules& modules) {
   return s;
 }
 
+std::string reader_name(const Layout& l, const std::string& base, int reader) {
+  return l.readers == 1 ? base : base + "_" + std::to_string(reader);
+}
+
+std::string noise_memory(const Layout& l, int lane, int step, int reader) {
+  return reader_name(l, lane_prefix(lane) + "nmem" + std::to_string(step), reader);
+}
+
 Section lane_memories(const Layout& l, int lane) {
   const std::string p = lane_prefix(lane);
   const auto r = [&](const char* name) { return ref(p + name); };
-  const auto address = [&](const char* counter) { return low_bits(ref(counter), l.trajectory_w, l.lane_address_w); };
-  // Noise banks: 2t steer, 2t + 1 accel; costs at the last step. One trajectory per address.
-  const Stmt noise = if_(land(ref("rl_valid"), r("noise_valid")),
-                         {assign(index(index(r("nmem"), ref("rl_u_steer")), address("rl_i")), r("w_steer")),
-                          assign(index(index(r("nmem"), ref("rl_u_accel")), address("rl_i")), r("w_accel"))});
-  const Stmt cost = if_(land(ref("cost_write"), r("roll_valid")), {assign(index(r("cmem"), address("ro_i")), r("cost_next"))});
-  return {
-      reg(p + "nmem", bits(l.noise_w), {2 * l.N, l.per_lane}).with_stage(1),
-      reg(p + "cmem", bits(l.cost_w), {l.per_lane}).with_stage(2),
-      always_ff("ap_clk", {std::move(Stmt(noise)).with_stage(1), std::move(Stmt(cost)).with_stage(2)}),
-      blank(),
+  // Trajectory i (a loop counter) lives in reader i mod R's memories at address i / R.
+  const auto address = [&](const char* counter) {
+    return l.readers == 1 ? low_bits(ref(counter), l.trajectory_w, l.lane_address_w) : slice(ref(counter), l.lane_address_w, 1);
   };
+  const auto in_reader = [&](Expr enable, const char* counter, int reader) {
+    return l.readers == 1 ? enable : land(std::move(enable), eq(index(ref(counter), 0), bit(reader == 1)));
+  };
+  // One noise memory per step t and reader, {accel, steer} per word: each has one write port
+  // (enabled in its step) and one registered read (the weighting's nq), so Yosys maps it to
+  // LUTRAM or block RAM instead of flip-flops and a read multiplexer per bank.
+  Section s = {valid_wire(p + "noise_write", land(ref("rl_valid"), r("noise_valid"))).with_stage(1)};
+  std::vector<Stmt> writes;
+  for (int reader = 0; reader < l.readers; ++reader)
+    for (int t = 0; t < l.N; ++t) {
+      const std::string mem = noise_memory(l, lane, t, reader);
+      s.push_back(reg(mem, bits(2 * l.noise_w), {l.reader_depth}).with_stage(1));
+      const Expr step_t = eq(ref("rl_t"), dec(l.step_w, static_cast<u128>(t)));
+      writes.push_back(Stmt(if_(in_reader(land(r("noise_write"), step_t), "rl_i", reader),
+                                {assign(index(ref(mem), address("rl_i")), concat({r("w_accel"), r("w_steer")}))}))
+                           .with_stage(1));
+    }
+  // Costs at the last step.
+  for (int reader = 0; reader < l.readers; ++reader) {
+    const std::string mem = reader_name(l, p + "cmem", reader);
+    s.push_back(reg(mem, bits(l.cost_w), {l.reader_depth}).with_stage(2));
+    writes.push_back(Stmt(if_(in_reader(land(ref("cost_write"), r("roll_valid")), "ro_i", reader),
+                              {assign(index(ref(mem), address("ro_i")), r("cost_next"))}))
+                         .with_stage(2));
+  }
+  s.push_back(always_ff("ap_clk", std::move(writes)));
+  s.push_back(blank());
+  return s;
 }
 
 }  // namespace mppi::rtl::accel

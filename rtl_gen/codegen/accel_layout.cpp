@@ -23,6 +23,11 @@ Layout make_layout(const hls::KernelParams& kp, double period_ns, const ModuleDe
   if (G < depths.noise || G < depths.rollout) throw std::logic_error("accelerator: G below a loop depth");
   l.loop_delay = depths.seed + depths.noise + depths.rollout;
   if (l.loop_delay < 2) throw std::logic_error("accelerator: datapath latencies too short");
+  // The loops start while the load runs: the rollout's step t (slot 0) takes its first input at
+  // load cycle loops_start + L_seed + L_noise + 1 + t G and reads x0 (readable from cycle 5),
+  // u_t (2t + 3) and xref_t (4t + 5), so loops_start + L_seed + L_noise >= 4 and G >= 4 suffice.
+  l.loops_start = std::max(0, 4 - depths.seed - depths.noise);
+  if (G < 4) throw std::logic_error("accelerator: G < 4 would read a reference step before its load");
 
   l.pos_w = f.pos.w;
   l.yaw_w = f.yaw.w;
@@ -44,8 +49,11 @@ Layout make_layout(const hls::KernelParams& kp, double period_ns, const ModuleDe
   l.slot_w = bits_for(G - 1);
   l.step_w = bits_for(N - 1);
   l.trajectory_w = bits_for(static_cast<long long>(groups) * G);
-  l.lane_address_w = bits_for(l.per_lane - 1);
-  l.weight_count_w = bits_for(l.per_lane + depths.weight);
+  l.readers = weighting_readers(l.per_lane);
+  l.reader_depth = l.per_lane / l.readers;
+  l.weighting_end = l.reader_depth + depths.weight + (l.readers > 1 ? 1 : 0);
+  l.lane_address_w = bits_for(l.reader_depth - 1);
+  l.weight_count_w = bits_for(l.weighting_end);
   l.write_count_w = bits_for(2 * N);
   // e * w exact (e unsigned, so one zero bit on top), then truncated to the update format as
   // mul(e, w, f.update) does (kTrunc; it cannot saturate: KernelParams::validate).

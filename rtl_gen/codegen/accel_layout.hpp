@@ -30,6 +30,11 @@ struct Layout {
   int groups = 0;        // ceil(per_lane / G)
   ModuleDepths depths;   // seed, noise, rollout, weight, tail latencies
   int loop_delay = 0;    // seed + noise + rollout latency: the rollout outputs' delay after the phase starts
+  int loops_start = 0;   // the load address la at which the loops start (the load overlaps them)
+  // The weighting's readers per lane, R (weighting_readers). Reader r weights the lane's trajectories i = r (mod R), from memories of its own.
+  int readers = 1;
+  int reader_depth = 0;    // K / (P R): the trajectories of one reader
+  int weighting_end = 0;   // wc's last value: reader_depth + L_weight, + 1 for the readers' sum when R = 2
   // Word widths: the formats', and the widest state word (x0 and xref words).
   int pos_w = 0, yaw_w = 0, vel_w = 0, control_w = 0, noise_w = 0, cost_w = 0, weight_w = 0, weight_sum_w = 0;
   int update_w = 0, health_w = 0, state_word_w = 0;
@@ -41,8 +46,8 @@ struct Layout {
   int slot_w = 0;          // a loop's slot j: 0 .. G-1
   int step_w = 0;          // a loop's step t: 0 .. N-1
   int trajectory_w = 0;    // a loop's trajectory i = base + j: 0 .. groups G
-  int lane_address_w = 0;  // a lane memory's address: 0 .. K/P - 1
-  int weight_count_w = 0;  // the weighting counter wc: 0 .. K/P + L_weight
+  int lane_address_w = 0;  // a reader's memory address: 0 .. K/(P R) - 1
+  int weight_count_w = 0;  // the weighting counter wc: 0 .. weighting_end
   int write_count_w = 0;   // the write counter wi: 0 .. 2N
   // e * w_t: the exact product, and the bits the update format drops from it (kTrunc).
   int product_w = 0, product_shift = 0;
@@ -63,6 +68,9 @@ Section loop_schedule(const Layout& l);                   // the seed/noise/roll
 Section lane_seed_and_noise(const Layout& l, int lane, const Modules& modules);
 Section lane_rollout(const Layout& l, int lane, const Modules& modules);
 Section lane_memories(const Layout& l, int lane);         // noise and cost memories
+// The names of a lane's reader-owned signals: `base` for R = 1, `base_r` for reader r of two.
+std::string reader_name(const Layout& l, const std::string& base, int reader);
+std::string noise_memory(const Layout& l, int lane, int step, int reader);  // step t's noise memory
 Section running_minimum(const Layout& l);
 Section weighting_counters(const Layout& l);
 Section lane_weighting(const Layout& l, int lane, const Modules& modules, std::size_t& lint_waivers);

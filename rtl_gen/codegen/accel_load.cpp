@@ -1,5 +1,7 @@
 // The load phase: the three input arrays read in parallel through their ap_memory ports (address
 // la, data one cycle later at lc) into the state registers and register files the lanes read.
+// The loops start (roll_start) at la = loops_start, while the load goes on: every word arrives
+// before the rollout first reads it (make_layout).
 #include "rtl_gen/codegen/accel_layout.hpp"
 
 namespace mppi::rtl::accel {
@@ -23,7 +25,7 @@ Section load_phase(const Layout& l) {
       continuous(ref("u_in_address0"), low_bits(la, la_w, l.u_address_w)),
       continuous(ref("xref_ce0"), ref("loading")),
       continuous(ref("xref_address0"), low_bits(la, la_w, l.xref_address_w)),
-      wire("roll_start", std::nullopt, land(eq(ref("state"), ref("S_LOAD")), eq(la, count(4 * N)))),
+      wire("roll_start", std::nullopt, land(eq(ref("state"), ref("S_LOAD")), eq(la, count(l.loops_start)))),
       regs({"x0_x", "x0_y"}, bits(l.pos_w)),
       reg("x0_yaw", bits(l.yaw_w)),
       reg("x0_v", bits(l.vel_w)),

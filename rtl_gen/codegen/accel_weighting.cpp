@@ -1,6 +1,8 @@
-// The weighting pass (ACCELERATOR.md, phase 4): each lane re-reads its trajectories' costs (at
-// wc) and noise rows (at nr, L_weight cycles later), the weight module makes e_k, and exact MACs
-// accumulate e_k w_t^(k) per bank and e_k into S; then the lane-sum tree adds the lanes' sums.
+// The weighting pass (ACCELERATOR.md, phase 4): each lane's R readers re-read their trajectories'
+// costs (at wc) and noise rows (at nr, L_weight cycles later), a weight module per reader makes
+// e_k, and exact MACs accumulate e_k w_t^(k) per bank and e_k into S; then the lane-sum tree adds
+// the lanes' sums. Exact sums make the order free (update_datapath.hpp), so two readers halve the
+// pass without changing a bit.
 #include <string>
 
 #include "rtl_gen/codegen/accel_layout.hpp"
@@ -14,12 +16,27 @@ namespace {
 Expr each_bank(const Layout& l) { return lt(ref("b"), number(2 * l.N)); }
 Expr next_bank() { return add(ref("b"), number(1)); }
 
+// The names of one reader's signals in lane `lane` (reader_name: no suffix when R = 1).
+struct Reader {
+  const Layout& l;
+  int lane, index;
+  std::string name(const std::string& base) const { return reader_name(l, lane_prefix(lane) + base, index); }
+  Expr operator()(const std::string& base) const { return ref(name(base)); }
+};
+
+// Bank b's sample of the noise row read: step b / 2's word holds {accel, steer}.
+Expr noise_sample(const Layout& l, const Reader& r, int bank) {
+  const int lsb = (bank % 2) * l.noise_w;
+  return slice(index(r("nq"), bank / 2), lsb + l.noise_w - 1, lsb);
+}
+
+std::string product_name(const Reader& r, int bank) { return r.name("p" + std::to_string(bank)); }
+
 // e * w_t of bank `bank` (exact, signed), and its bits in the update format (truncated).
-Section bank_product(const Layout& l, const std::string& p, int bank, std::size_t& lint_waivers) {
-  const std::string product = p + "p" + std::to_string(bank);
+Section bank_product(const Layout& l, const Reader& r, int bank, std::size_t& lint_waivers) {
+  const std::string product = product_name(r, bank);
   const int top = l.product_w - 1, kept = l.product_w - l.product_shift;
-  Item exact = wire(product, bits(l.product_w),
-                    binary(signed_(concat({bit(false), ref(p + "e")})), "*", signed_(index(ref(p + "nq"), bank))));
+  Item exact = wire(product, bits(l.product_w), binary(signed_(concat({bit(false), r("e")})), "*", signed_(noise_sample(l, r, bank))));
   exact.is_signed = true;
   ++lint_waivers;
   const Expr q = slice(ref(product), top, l.product_shift);
@@ -27,6 +44,40 @@ Section bank_product(const Layout& l, const std::string& p, int bank, std::size_
           pragma("verilator lint_on UNUSEDSIGNAL"),
           wire(product + "_u", bits(l.update_w),
                kept == l.update_w ? q : concat({replicate(l.update_w - kept, index(ref(product), top)), q}))};
+}
+
+// One reader: registered reads of its cost (at wc) and noise row (at nr), its weight module and
+// its exact MACs into S and acc, cleared outside the weighting.
+Section reader_weighting(const Layout& l, const Reader& r, const Modules& modules, std::size_t& lint_waivers) {
+  const std::string p = lane_prefix(r.lane);
+  Section s = {
+      reg(r.name("cq"), bits(l.cost_w)),
+      reg(r.name("nq"), bits(2 * l.noise_w), {l.N}),
+      valid_wire(r.name("e_valid")),
+      wire(r.name("e"), bits(l.weight_w)),
+      instance_of(module_named(modules, "weight"), r.name("weight"),
+                  {{"clk", ref("ap_clk")}, {"rst", ref("ap_rst")}, {"in_valid", ref("rd_valid").with_mark(mark("valid", r.name("weight") + ".in_valid"))},
+                   {"J", r("cq")}, {"Jmin", ref("j_min")}, {"out_valid", r("e_valid")}, {"e", r("e")}}),
+      reg(r.name("S"), bits(l.weight_sum_w)),
+      reg(r.name("acc"), bits(l.update_w), {2 * l.N}),
+  };
+  std::vector<Stmt> reads = {
+      if_(ref("wc_issue"), {assign(r("cq"), index(r("cmem"), low_bits(ref("wc"), l.weight_count_w, l.lane_address_w)))})};
+  for (int t = 0; t < l.N; ++t) reads.push_back(assign(index(r("nq"), t), index(ref(noise_memory(l, r.lane, t, r.index)), ref("nr"))));
+  s.push_back(always_ff("ap_clk", std::move(reads)));
+  for (int bank = 0; bank < 2 * l.N; ++bank)
+    for (Item& i : bank_product(l, r, bank, lint_waivers)) s.push_back(std::move(i));
+  std::vector<Stmt> mac = {assign(r("S"), add(r("S"), zero_extended(r("e"), l.weight_w, l.weight_sum_w)))};
+  for (int bank = 0; bank < 2 * l.N; ++bank)
+    mac.push_back(assign(index(r("acc"), bank), add(index(r("acc"), bank), ref(product_name(r, bank) + "_u"))));
+  const Stmt clear = if_(
+      binary(ref("state"), "!=", ref("S_WEIGHT")),
+      {assign(r("S"), dec(l.weight_sum_w, 0).with_mark(mark("constant", r.name("S") + ":reset"))),
+       for_("b", number(0), each_bank(l), next_bank(),
+            {assign(index(r("acc"), ref("b")), dec(l.update_w, 0).with_mark(mark("constant", r.name("acc") + ":reset")))})},
+      {if_(r("e_valid"), std::move(mac))});
+  s.push_back(always_ff("ap_clk", {block({clear})}));
+  return s;
 }
 
 }  // namespace
@@ -42,42 +93,29 @@ Section weighting_counters(const Layout& l) {
       reg("wc", bits(wc_w)),
       reg("nr", bits(l.lane_address_w)),
       reg("rd_valid").with_mark(mark("valid", "rd_valid")),
-      valid_wire("wc_issue", land(eq(ref("state"), ref("S_WEIGHT")), lt(ref("wc"), dec(wc_w, static_cast<u128>(l.per_lane))))),
+      valid_wire("wc_issue", land(eq(ref("state"), ref("S_WEIGHT")), lt(ref("wc"), dec(wc_w, static_cast<u128>(l.reader_depth))))),
       always_ff("ap_clk", {assign(ref("rd_valid"), ref("wc_issue")), row}),
   };
   for (Item& i : s) i.stage = 3;
   return s;
 }
 
+// A lane's weighting: R readers, each a weight module with exact MACs over its trajectories;
+// with two, a registered sum of theirs (l<p>_S, l<p>_acc) one cycle after the last MAC, which
+// the lane-sum tree reads.
 Section lane_weighting(const Layout& l, int lane, const Modules& modules, std::size_t& lint_waivers) {
-  const std::string p = lane_prefix(lane);
-  const auto r = [&](const char* name) { return ref(p + name); };
-  Section s = {
-      reg(p + "cq", bits(l.cost_w)),
-      reg(p + "nq", bits(l.noise_w), {2 * l.N}),
-      valid_wire(p + "e_valid"),
-      wire(p + "e", bits(l.weight_w)),
-      instance_of(module_named(modules, "weight"), p + "weight",
-                  {{"clk", ref("ap_clk")}, {"rst", ref("ap_rst")}, {"in_valid", ref("rd_valid").with_mark(mark("valid", p + "weight.in_valid"))},
-                   {"J", r("cq")}, {"Jmin", ref("j_min")}, {"out_valid", r("e_valid")}, {"e", r("e")}}),
-      reg(p + "S", bits(l.weight_sum_w)),
-      reg(p + "acc", bits(l.update_w), {2 * l.N}),
-      always_ff("ap_clk", {if_(ref("wc_issue"), {assign(r("cq"), index(r("cmem"), low_bits(ref("wc"), l.weight_count_w, l.lane_address_w)))}),
-                           for_("b", number(0), each_bank(l), next_bank(),
-                                {assign(index(r("nq"), ref("b")), index(index(r("nmem"), ref("b")), ref("nr")))})}),
-  };
-  for (int bank = 0; bank < 2 * l.N; ++bank)
-    for (Item& i : bank_product(l, p, bank, lint_waivers)) s.push_back(std::move(i));
-  std::vector<Stmt> mac = {assign(r("S"), add(r("S"), zero_extended(r("e"), l.weight_w, l.weight_sum_w)))};
-  for (int bank = 0; bank < 2 * l.N; ++bank)
-    mac.push_back(assign(index(r("acc"), bank), add(index(r("acc"), bank), ref(p + "p" + std::to_string(bank) + "_u"))));
-  const Stmt clear = if_(
-      binary(ref("state"), "!=", ref("S_WEIGHT")),
-      {assign(r("S"), dec(l.weight_sum_w, 0).with_mark(mark("constant", p + "S:reset"))),
-       for_("b", number(0), each_bank(l), next_bank(),
-            {assign(index(r("acc"), ref("b")), dec(l.update_w, 0).with_mark(mark("constant", p + "acc:reset")))})},
-      {if_(r("e_valid"), std::move(mac))});
-  s.push_back(always_ff("ap_clk", {block({clear})}));
+  Section s;
+  for (int reader = 0; reader < l.readers; ++reader)
+    for (Item& i : reader_weighting(l, Reader{l, lane, reader}, modules, lint_waivers)) s.push_back(std::move(i));
+  if (l.readers == 2) {
+    const std::string p = lane_prefix(lane);
+    const Reader r0{l, lane, 0}, r1{l, lane, 1};
+    s.push_back(reg(p + "S", bits(l.weight_sum_w)));
+    s.push_back(reg(p + "acc", bits(l.update_w), {2 * l.N}));
+    s.push_back(always_ff("ap_clk", {assign(ref(p + "S"), add(r0("S"), r1("S"))),
+                                     for_("b", number(0), each_bank(l), next_bank(),
+                                          {assign(index(ref(p + "acc"), ref("b")), add(index(r0("acc"), ref("b")), index(r1("acc"), ref("b"))))})}));
+  }
   for (Item& i : s) i.stage = 3;
   return s;
 }

@@ -33,15 +33,20 @@ vast::Module top_module(const accel::Layout& l, const accel::Modules& modules, s
 }
 
 // Cycles from the edge that samples ap_start to the first cycle with ap_done, phase by phase
-// (from the emitted FSM; the testbench measures it): idle -> load (1), load (4N + 1: the last
-// word arrives one cycle after its address), the loops (the rollout outputs' counter ends the
-// phase), weighting (the last e's MAC), the lane sum (1), the tail (its latency + the capture),
-// the writes.
+// (from the emitted FSM; the testbench measures it): idle -> load (1), the load's cycles before
+// the loops start (la0 = loops_start, + 1), the loops (the rollout outputs' counter ends the
+// phase; the rest of the load overlaps them), weighting (the last e's MAC, and the readers' sum
+// when there are two), the lane sum (1),
+// the tail (its latency + the capture), the writes.
 void count_cycles(const accel::Layout& l, AcceleratorBuild& b) {
   const long long roll = static_cast<long long>(l.groups) * l.G * l.N;
-  b.cycles = 1 + (4LL * l.N + 1) + (l.loop_delay + roll) + (l.per_lane + l.depths.weight + 1) + 1 + (l.depths.tail + 1) + 2LL * l.N;
+  if (l.loops_start + l.loop_delay + roll <= 4LL * l.N)
+    throw std::logic_error("accelerator: the rollout phase would end before the load");
+  b.cycles = 1 + (l.loops_start + 1) + (l.loop_delay + roll) + (l.weighting_end + 1) + 1 + (l.depths.tail + 1) +
+             2LL * l.N;
   b.cycles_formula =
-      "1 + (4N + 1) + (L_seed + L_noise + L_rollout + ceil(K/(P G)) G N) + (K/P + L_weight + 1) + 1 + (L_tail + 1) + 2N";
+      "1 + (la0 + 1) + (L_seed + L_noise + L_rollout + ceil(K/(P G)) G N) + (K/(P R) + L_weight + [R = 2] + 1) + 1 + (L_tail + 1) + 2N,"
+      " la0 = max(0, 4 - L_seed - L_noise), R = 2 readers per lane when K/P is even";
 }
 
 std::string info_header(const accel::Layout& l, const AcceleratorBuild& b, const std::string& suffix) {

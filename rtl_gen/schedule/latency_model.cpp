@@ -27,15 +27,16 @@ LatencyModel predict_latency(int K, int N, int P, const ModuleDepths& d) {
     }
   }
   const int tree = static_cast<int>(std::ceil(std::log2(static_cast<double>(P))));
-  m.load = 4LL * N + 2;
+  m.load = 2 + std::max(0, 4 - d.seed - d.noise);  // the rest of the load overlaps the loops
   m.rollout = best + d.seed + d.noise + d.rollout;
-  m.weighting = per_lane + d.weight + 1 + tree;
+  const int readers = weighting_readers(per_lane);  // with two, their sum is one more cycle
+  m.weighting = per_lane / readers + d.weight + 1 + (readers - 1) + tree;
   m.update = d.tail + 2LL * N + 2;
   m.total = m.load + m.rollout + m.weighting + m.update;
   m.lane_utilisation = static_cast<double>(K) * N / (static_cast<double>(P) * static_cast<double>(m.total));
   m.target = 1.25 * K * N / P + 10.0 * N + 200.0;
   m.formula =
-      "(4N + 2) + (ceil(K/(P G)) G N + L_seed + L_noise + L_rollout) + (K/P + L_weight + 1 + ceil(log2 P))"
+      "(2 + max(0, 4 - L_seed - L_noise)) + (ceil(K/(P G)) G N + L_seed + L_noise + L_rollout) + (K/(P R) + L_weight + R + ceil(log2 P))"
       " + (L_tail + 2N + 2)";
   return m;
 }

@@ -23,6 +23,10 @@ struct LatencyModel {
   std::string formula;
 };
 
+// The weighting's readers per lane (ACCELERATOR.md, phase 4): two when the lane's K/P
+// trajectories split evenly between them (double-rate weighting), else one.
+inline int weighting_readers(int per_lane) { return per_lane % 2 == 0 ? 2 : 1; }
+
 // Chooses G as the G >= max(rollout, noise) depth that minimises the rollout phase (a divisor of
 // K / P if one is close). Throws std::invalid_argument if K is not a multiple of P.
 LatencyModel predict_latency(int K, int N, int P, const ModuleDepths& d);
