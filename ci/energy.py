@@ -49,10 +49,8 @@ SETS = ("low", "nominal", "high")
 PAPER_MJ = 14.90   # the paper's FPGA row (ZCU102, 200 MHz): energy per control step
 PAPER_MS = 2.33    # and time per control step
 
-# LUTs a LUTRAM primitive occupies (UG574).
-LUTRAM_LUTS = {"RAM16X1D": 2, "RAM32X1D": 2, "RAM64X1D": 2, "RAM128X1D": 4, "RAM256X1D": 8, "RAM32M": 4,
-               "RAM32M16": 8, "RAM64M": 4, "RAM64M8": 8, "RAM32X1S": 1, "RAM64X1S": 1, "RAM128X1S": 2,
-               "RAM256X1S": 4, "RAM512X1S": 8}
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "synth"))
+from cells import classes_of  # noqa: E402  (the resource classes, defined once for ci/synth.sh too)
 
 
 def fail(msg):
@@ -262,26 +260,6 @@ def read_stat(path, module):
     else:
         fail(path + ": no statistics of module " + module)
     return cells
-
-
-def classes_of(cells):
-    out = {"lut": 0.0, "lutram": 0.0, "ff": 0.0, "dsp": 0.0, "bram": 0.0, "carry": 0.0}
-    for cell, n in cells.items():
-        if re.fullmatch(r"LUT[1-6]|SRL16E|SRLC32E", cell):
-            out["lut"] += n
-        elif cell in LUTRAM_LUTS or re.fullmatch(r"RAM\d+\w*", cell):
-            out["lutram"] += n * LUTRAM_LUTS.get(cell, 1)
-        elif re.fullmatch(r"FD\w*", cell):
-            out["ff"] += n
-        elif cell == "DSP48E2":
-            out["dsp"] += n
-        elif cell == "RAMB36E2":
-            out["bram"] += n
-        elif cell == "RAMB18E2":
-            out["bram"] += 0.5 * n
-        elif cell == "CARRY8":
-            out["carry"] += n
-    return out
 
 
 def resources(synth_dir, top, modules, rtl_texts):

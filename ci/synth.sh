@@ -2,7 +2,8 @@
 # Hardware figures of the generated design from open tools:
 #   area    Yosys synth_xilinx -family xcup (UltraScale+ cells) of each datapath module and of the
 #           whole accelerator, against the ZCU102's xczu9eg (274,080 LUT, 548,160 FF,
-#           2,520 DSP48E2, 912 BRAM36); LUT counts include SRLs and LUTRAM;
+#           2,520 DSP48E2, 912 BRAM36); LUT counts include SRLs and LUTRAM (a LUTRAM cell as
+#           the LUTs it occupies, ci/synth/cells.py);
 #   timing  (--timing) Yosys `sta` after synth_xilinx -family xc7 (ci/synth/sta.sh): the worst
 #           register-to-register path with the setup of its end register, its start and end
 #           registers by generated name, its logic levels, and f_max = 1 / that path. Yosys ships
@@ -52,12 +53,8 @@ period_ps=$(awk -v p="$PERIOD" 'BEGIN { printf "%d", p * 1000 + 0.5 }')
 last_stat() {  # the last statistics block of a Yosys log (logs of the whole design reach ~100 MB)
   sed -n "$(grep -n 'Printing statistics' "$1" | tail -1 | cut -d: -f1),\$p" "$1"
 }
-count() {  # count CELLTYPE-regex STAT: sum of the matching cells in Yosys' final stat
-  awk -v re="$1" '/Number of cells/ {seen=1} seen && $1 ~ re {s += $2} END {print s+0}' "$2"
-}
-cells() {  # cells STAT: "LUT FF DSP BRAM36 BRAM18" of a map
-  echo "$(count '^(LUT[1-6]|SRL16E|SRLC32E|RAM[0-9]+[A-Z0-9]*)$' "$1") $(count '^FD[A-Z]*$' "$1")" \
-       "$(count '^DSP48E2$' "$1") $(count '^RAMB36E2$' "$1") $(count '^RAMB18E2$' "$1")"
+cells() {  # cells STAT: "LUT FF DSP BRAM36 BRAM18" of a map (ci/synth/cells.py: LUTRAM by its LUTs)
+  python3 ci/synth/cells.py "$1"
 }
 area() {  # area NAME TOP FILES...: "LUT FF DSP BRAM36 BRAM18 seconds" (seconds "reused": an unchanged module)
   local name=$1 top=$2; shift 2
@@ -157,12 +154,7 @@ if [ "$TOP" = 1 ]; then
   row mppi_accel $a "$t" >> "$OUT/synth.md"
   if [ -n "$t" ] && [ "$(cut -f2 <<< "$t")" -gt "$period_ps" ]; then over+=" mppi_accel"; fi
   read -r lut ff dsp b36 b18 _ <<< "$a"
-  {
-    echo
-    awk -v l="$lut" -v f="$ff" -v d="$dsp" -v b="$b36" -v h="$b18" 'BEGIN {
-  echo
-  echo "mppi_accel on the xczu9eg: $(shares "$lut" "$ff" "$dsp" "$b36" "$b18")"
-  } >> "$OUT/synth.md"
+  { echo; echo "mppi_accel on the xczu9eg: $(shares "$lut" "$ff" "$dsp" "$b36" "$b18")"; } >> "$OUT/synth.md"
 fi
 cat "$OUT/synth.md"
 if [ "$CHECK" = 1 ] && [ -n "$over" ]; then

@@ -6,6 +6,8 @@
 #   env WRAP=1      register every input of TOP first (mkwrap.py), so that input paths start at
 #                   a flip-flop's clock-to-Q as they do inside the accelerator
 #   env PERIOD_PS   the clock period the endpoints are checked against (default 5000)
+#   env LIBS        files of modules kept as black boxes (read -lib): paths into and out of
+#                   them are cut at their ports, so only TOP's own logic is timed
 #   env MEMLIMIT_KB virtual memory limit of Yosys (default 8000000; a runaway synthesis fails
 #                   instead of swapping)
 # Writes OUT/summary.txt (sta_report.py) and OUT/row.tsv: top, worst arrival ps, start, end,
@@ -15,6 +17,7 @@ out=$1 top=$2; shift 2
 here=$(dirname "$(readlink -f "$0")")
 mkdir -p "$out"
 read_files=""
+for f in ${LIBS:-}; do read_files+="read_verilog -sv -lib $f; "; done
 for f in "$@"; do read_files+="read_verilog -sv $f; "; done
 synth_top=$top
 if [ "${WRAP:-0}" = 1 ]; then
