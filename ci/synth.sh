@@ -15,7 +15,8 @@
 #   --no-top                skip the whole accelerator (its flattened synthesis is the slow part)
 #   --check                 exit 1 when a timed module's worst path exceeds the period
 #   --parts                 instead of the flattened whole design, the top level's own logic with
-#                           the datapath modules as black boxes (mppi_accel.own.stat), and the
+#                           the datapath modules as black boxes (mppi_accel.own.stat; with
+#                           --timing its paths, cut at the modules' ports), and the
 #                           whole design as that plus each module's map times its instances in
 #                           mppi_accel.v (hierarchical synthesis: no optimisation across modules);
 #                           the parts ci/energy.sh adds up per instance
@@ -80,7 +81,7 @@ shares() {  # shares LUT FF DSP BRAM36 BRAM18: one line, the xczu9eg's capacity
 }
 timing() {  # timing NAME TOP FILES...: the row of ci/synth/sta.sh (tab-separated)
   local name=$1; shift
-  WRAP=$([ "$name" = mppi_accel ] && echo 0 || echo 1) PERIOD_PS=$period_ps ci/synth/sta.sh "$OUT/sta_$name" "$@" >&2
+  WRAP=$([ "$name" = mppi_accel ] && echo 0 || echo 1) PERIOD_PS=$period_ps LIBS="${STA_LIBS:-}" ci/synth/sta.sh "$OUT/sta_$name" "$@" >&2
   cat "$OUT/sta_$name/row.tsv"
 }
 model_ns() {  # the generator's predicted register-to-register arrival of a datapath (schedule.json)
@@ -132,7 +133,10 @@ if [ "$PARTS" = 1 ]; then
     { echo "synth.sh: mppi_accel (top level only): synthesis failed (see $OUT/mppi_accel.own.log)" >&2; exit 1; }
   last_stat "$OUT/mppi_accel.own.log" > "$OUT/mppi_accel.own.stat"
   read -r total <<< "$(cells "$OUT/mppi_accel.own.stat")"
-  row "top only" $total "$(( $(date +%s) - start ))" "" >> "$OUT/synth.md"
+  # Its timing: the paths inside the top level (module ports cut; the modules have their rows).
+  t=""; [ "$TIMING" = 1 ] && t=$(STA_LIBS=$libs timing mppi_accel mppi_accel "$OUT/rtl/mppi_accel.v")
+  row "top only" $total "$(( $(date +%s) - start ))" "$t" >> "$OUT/synth.md"
+  if [ -n "$t" ] && [ "$(cut -f2 <<< "$t")" -gt "$period_ps" ]; then over+=" mppi_accel"; fi
   # The whole design: the top level's own cells plus each module's times its instances.
   instances=""
   for m in seed noise rollout weight tail; do

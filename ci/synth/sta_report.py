@@ -65,7 +65,7 @@ ends = []   # (arrival+setup, register name, pin, cell type)
 for cn, c in mod['cells'].items():
     t = c['type']
     for pn, bits in c['connections'].items():
-        if c['port_directions'].get(pn) != 'input': continue
+        if c.get('port_directions', {}).get(pn) != 'input': continue  # a black box's inputs: cut
         for i, b in enumerate(bits):
             if b not in arr: continue
             if t == 'DSP48E1': r = dsp_req(c['parameters'], pn)
