@@ -6,10 +6,10 @@
 #     side by side (cycles per step, latency at the design's clock; about 25 minutes for the rtl row),
 #   - RTL code coverage of the paper design on every recorded transaction (ci/coverage.sh),
 #   - open static timing of every generated module (ci/synth.sh --timing --check),
-#   - the mutation run (ci/mutation.sh), the sanitizer build (ci/sanitize.sh), fuzzing
+#   - the formal checks (ci/formal.sh), the mutation run (ci/mutation.sh), the sanitizer build (ci/sanitize.sh), fuzzing
 #     (ci/fuzz.sh), the precision sweep and the benchmarks.
 # Writes a Markdown summary with the tables and links into $OUT (default build/nightly).
-# SKIP="mutation fuzz precision coverage timing" leaves parts out.
+# SKIP="mutation fuzz precision coverage timing formal" leaves parts out.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ci/setup.sh
@@ -45,6 +45,9 @@ skip mutation || timed mutation env MUTATION_OUT="$OUT/mutation" ci/mutation.sh 
 # Open static timing of every module and the tail (Yosys sta, 7-series cells): each must meet
 # the 5 ns period it was scheduled for.
 skip timing || timed timing env OUT="$OUT/synth" MPPI="$MPPI" ci/synth.sh --timing --check --no-top > "$OUT/timing.txt" 2>&1
+# The formal checks (ci/formal.sh): the control properties of the ci design to its latency + 2,
+# and the proofs of the mutants mutation/equivalent.tsv calls equivalent.
+skip formal || timed formal env OUT="$OUT/formal" ci/formal.sh > "$OUT/formal.txt" 2>&1
 skip sanitize || timed sanitize ci/sanitize.sh > "$OUT/sanitize.txt" 2>&1
 skip fuzz || timed fuzz ci/fuzz.sh > "$OUT/fuzz.txt" 2>&1
 skip precision || timed precision "$MPPI" precision --profile paper --tests "${PRECISION_TESTS:-55}" --out "$OUT/precision" > "$OUT/precision.txt" 2>&1
@@ -63,6 +66,7 @@ timed rtl_bench "$MPPI" rtl-bench --repeat 5 > "$OUT/rtl_bench.txt" 2>&1
   if [[ -f "$OUT/mutation/summary.md" ]]; then echo "## Mutation ([table](mutation/summary.md))"; grep -i 'kill\|surviv' "$OUT/mutation/summary.md" | head -20 || true; echo; fi
   echo "## RTL code coverage, paper design ([HTML](coverage/html/index.html))"; cat "$OUT/coverage/coverage.md" 2>/dev/null || echo skipped; echo
   echo "## Open static timing ([tables](synth/synth.md))"; cat "$OUT/synth/synth.md" 2>/dev/null || echo skipped; echo
+  echo "## Formal ([tables](formal/summary.md))"; grep '^|' "$OUT/formal/summary.md" 2>/dev/null || echo skipped; echo
   echo "## Sanitizers"; echo '```'; tail -n 5 "$OUT/sanitize.txt" 2>/dev/null || echo skipped; echo '```'
   echo "## Fuzzing"; echo '```'; tail -n 8 "$OUT/fuzz.txt" 2>/dev/null || echo skipped; echo '```'
   echo "## Simulation speed"; echo '```'; tail -n 1 "$OUT/rtl_bench.txt"; echo '```'

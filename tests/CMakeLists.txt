@@ -179,6 +179,20 @@ endif()
 mppi_test(test_latency_model SOURCES test_latency_model.cpp LIBS mppi_rtl_gen)
 include(bad_input.cmake)
 include(mutation.cmake)
+# The quick formal property (formal/control.py, issue 13 item 5): vld_with_done on the ci design
+# by k-induction, and refuted on a mutant (tests/formal/quick_property.sh, ~30 s). The rest of
+# formal/ (ci/formal.sh: every control property to depth kCycles + 2, the equivalence proofs)
+# runs in the nightly.
+find_program(MPPI_FORMAL_YOSYS yosys)
+find_program(MPPI_FORMAL_PYTHON3 python3)
+if(MPPI_FORMAL_YOSYS AND MPPI_FORMAL_PYTHON3)
+  add_test(NAME Formal.VldWithDone
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/formal/quick_property.sh $<TARGET_FILE:mppi> ${MPPI_RTL_ACCEL_DIR}/accel_ci
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/formal_quick)
+  set_tests_properties(Formal.VldWithDone PROPERTIES TIMEOUT 300)
+else()
+  message(STATUS "yosys or python3 not found: Formal.VldWithDone is not registered")
+endif()
 # Switching activity and energy per control step (issue 10 item 6): the SAIF library on a
 # hand-written VCD (test_saif), the energy estimate's arithmetic (ci/energy.py) on a hand-made
 # fixture with known answers, and `mppi regress --saif` end to end on the ci design.
