@@ -15,7 +15,7 @@
 # [full only] is one the subset missed: the measure of the subset's strength; [random only] one
 # that only the constrained-random tests find. A survivor in a traced datapath module also goes
 # through that module's own ctest (module-killed if it fails).
-# Survivors listed in mutation/equivalent.tsv (signature or glob, reason) are equivalent;
+# Survivors listed in mutation/equivalent.tsv (signature or glob, reason, proof) are equivalent;
 # any other survivor, or a mutant whose plugin does not build, makes the exit status non-zero.
 set -euo pipefail
 
@@ -231,8 +231,11 @@ equivalent = {}
 if os.path.exists(eq_file):
     for line in open(eq_file):
         if line.strip() and not line.startswith('#'):
-            sig, _, reason = line.rstrip('\n').partition('\t')
-            equivalent[sig] = reason
+            # signature, reason, proof (ci/formal.sh's result: proven / bounded to depth D /
+            # unproven (why)); the proof goes into the survivor's row of the table.
+            f = line.rstrip('\n').split('\t')
+            equivalent[f[0]] = (f[1] if len(f) > 1 else '') + (' [proof: %s]' % f[2] if len(f) > 2 and f[2] else
+                                                            ' [proof: none]')
 rows = []
 for m in csv.DictReader(open(manifest), delimiter='\t', quoting=csv.QUOTE_NONE):
     res = open(os.path.join(out, 'runs', m['id'], 'result')).read().rstrip('\n').split('\t')

@@ -87,10 +87,18 @@ def read_script(design, out, props):
     return r
 
 
+# The held check keeps the tail's data inputs, so their cones (lane accumulators, noise memories,
+# products) would stay in the proof: the memories other than u_rf (read into the tail directly)
+# and the multipliers become free values instead (cutpoint). That only adds behaviours (a
+# superset), so a pass still holds for the design; what is left is whether the registers feeding
+# the tail are written while it works.
+CUT = ['cutpoint t:$mem_v2 r:MEMID=*u_rf %d', 'cutpoint t:$mul t:$macc', 'opt_clean -purge']
+
+
 def induction(design, out, prop, steps, timeout):
     work = os.path.join(out, prop)
     os.makedirs(work, exist_ok=True)
-    script = read_script(design, out, [prop]) + [
+    script = read_script(design, out, [prop]) + (CUT if prop in HELD else []) + [
         'memory_map', 'opt -fast', 'opt_clean -purge',
         'sat -tempinduct -prove-asserts -set-assumes -maxsteps %d -timeout %d -dump_vcd cex_induct.vcd' % (steps,
                                                                                                       timeout)]
@@ -105,12 +113,7 @@ def bmc(design, out, name, props, depth, timeout):
     os.makedirs(work, exist_ok=True)
     script = read_script(design, out, props)
     if any(p in HELD for p in props):
-        # The held check keeps the tail's data inputs, so their cones (lane accumulators, noise
-        # memories, products) would stay in the proof: the memories other than u_rf (read into the
-        # tail directly) and the multipliers become free values instead (cutpoint). That only adds
-        # behaviours (a superset), so a pass still holds for the design; what is left is whether
-        # the registers feeding the tail are written while it works.
-        script += ['cutpoint t:$mem_v2 r:MEMID=*u_rf %d', 'cutpoint t:$mul t:$macc', 'opt_clean -purge']
+        script += CUT
     script += fv.AIGER_TAIL
     open(os.path.join(work, 'aig.ys'), 'w').write('\n'.join(script) + '\n')
     y = fv.run_yosys('aig.ys', os.path.join(work, 'aig.log'), timeout, cwd=work)

@@ -295,10 +295,10 @@ def mutant_lines(mod, row):
     """The module's lines with the manifest row's change; RuntimeError when the row's original
     line is not the design's (a manifest of another design)."""
     i = int(row['line']) - 1
-    if mod.lines[i] != row['original']:
+    if mod.lines[i].strip() != row['original'].strip():  # the manifest has the lines trimmed
         raise RuntimeError('%s line %s is not the manifest\'s original' % (row['file'], row['line']))
     lines = list(mod.lines)
-    lines[i] = row['mutated']
+    lines[i] = mod.lines[i][:len(mod.lines[i]) - len(mod.lines[i].lstrip())] + row['mutated'].strip()
     return lines
 
 
@@ -313,8 +313,7 @@ def gate_text(mod, rows):
         lines, per_line, index = list(mod.lines), {}, {}
         for r in rows:
             i = int(r['line']) - 1
-            mutant_lines(mod, r)  # the same original line
-            subs = substitution(r['original'], r['mutated'])
+            subs = substitution(lines[i], mutant_lines(mod, r)[i])
             if not subs:
                 raise RuntimeError('%s: not an identifier substitution' % r['signature'])
             index[len(index) + 1] = r['signature']
