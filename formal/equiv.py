@@ -493,7 +493,7 @@ def main():
         secs = (time.time() - t1) / len(grp)
         for sig, (result, note) in res.items():
             results[sig] = dict(result=result, method='collapsed', depth='all' if result == 'proven' else '',
-                                seconds=round(secs, 1), note=note)
+                                seconds=secs, note=note)
         print('equiv: %-58s %4d mutant(s): %s (%.0f s)' % (
             '%s %s' % (modname, kind if kind != 'batch' else 'renames, ' + (','.join(names) or 'free inputs')),
             len(grp), ', '.join('%d %s' % (n, r) for r, n in sorted(
@@ -529,6 +529,7 @@ def main():
         f.write('\t'.join(cols) + '\n')
         for glob, sig, modname, names in plan:
             r = dict(results[sig], entry=glob, signature=sig, module=modname, assumptions=','.join(names) or 'none')
+            r['seconds'] = round(float(r['seconds']), 2)
             f.write('\t'.join(str(r.get(c, '')).replace('\t', ' ') for c in cols) + '\n')
     # Per entry: proven when every mutant is; else the weakest result and how many.
     summary = []
