@@ -9,17 +9,19 @@
 #   ci/formal.sh [--only control|equiv] [--timeout S]
 #
 # FORMAL_CONTROL_RTL (build/rtl/accel_ci), FORMAL_EQUIV_RTL (build/rtl/accel_paper), OUT
-# (build/formal). One solver process at a time; each has its own time limit (--timeout, s).
+# (build/formal). One solver process at a time; each has its own time limit (--timeout S for
+# both parts; by default 1800 s per control run, 600 s per equivalence run: worst case about
+# 1 h + 2.5 h).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-only=all timeout=1800
+only=all timeout=''  # default: 1800 s per control run (the depth needs it), 600 s per equivalence run
 while [ $# -gt 0 ]; do
   case $1 in
     --only) [ $# -ge 2 ] && [[ $2 =~ ^(control|equiv)$ ]] || { echo "formal: error: --only takes control or equiv" >&2; exit 2; }
             only=$2; shift 2 ;;
     --timeout) [ $# -ge 2 ] && [[ $2 =~ ^[1-9][0-9]*$ ]] || { echo "formal: error: --timeout takes a positive number of seconds" >&2; exit 2; }
                timeout=$2; shift 2 ;;
-    -h|--help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "formal: error: unknown argument $1 (ci/formal.sh [--only control|equiv] [--timeout S])" >&2; exit 2 ;;
   esac
 done
@@ -35,11 +37,11 @@ command -v yosys >/dev/null && command -v yosys-abc >/dev/null || { echo "formal
 mkdir -p "$OUT"
 status=0
 if [ "$only" != equiv ]; then
-  nice -n 10 python3 formal/control.py --rtl "$control_rtl" --out "$OUT/control" --timeout "$timeout" || status=1
+  nice -n 10 python3 formal/control.py --rtl "$control_rtl" --out "$OUT/control" --timeout "${timeout:-1800}" || status=1
 fi
 if [ "$only" != control ]; then
   nice -n 10 python3 formal/equiv.py --mppi "$BUILD_DIR/apps/mppi" --rtl "$equiv_rtl" --out "$OUT/equiv" \
-    --timeout "$timeout" || status=1
+    --timeout "${timeout:-600}" || status=1
 fi
 {
   echo "# Formal checks ($(date -u +%Y-%m-%d), $(git rev-parse --short HEAD))"
