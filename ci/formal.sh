@@ -21,7 +21,7 @@ while [ $# -gt 0 ]; do
             only=$2; shift 2 ;;
     --timeout) [ $# -ge 2 ] && [[ $2 =~ ^[1-9][0-9]*$ ]] || { echo "formal: error: --timeout takes a positive number of seconds" >&2; exit 2; }
                timeout=$2; shift 2 ;;
-    -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "formal: error: unknown argument $1 (ci/formal.sh [--only control|equiv] [--timeout S])" >&2; exit 2 ;;
   esac
 done
