@@ -25,6 +25,7 @@ Writes OUT/results.tsv (per mutant), OUT/entries.tsv and OUT/table.md (per entry
 equivalents file: the proof column); exit 1 when a mutant is refuted or an entry matches no site.
 """
 import argparse
+import collections
 import csv
 import fnmatch
 import os
@@ -448,23 +449,39 @@ def main():
     entries = [(f[0], f[1] if len(f) > 1 else '') for f in read_tsv_pairs(a.equivalent)]
     assumptions = read_assumptions(a.assumptions)
     os.makedirs(a.out, exist_ok=True)
-    sites = list_sites(a.mppi, a.rtl)
-
-    plan = []  # (entry glob, signature, module, assumption names)
-    matched_count = {}
-    for glob, _ in entries:
-        matched = [s['signature'] for s in sites if fnmatch.fnmatchcase(s['signature'], glob)]
-        matched_count[glob] = len(matched)
-        for sig in matched:
-            if fnmatch.fnmatchcase(sig, a.only):
-                names = sorted({n for g, ns in assumptions if fnmatch.fnmatchcase(sig, g) for n in ns})
-                plan.append((glob, sig, os.path.splitext(sig.split(':', 1)[0])[0], names))
+    plan, matched_count = make_plan(list_sites(a.mppi, a.rtl), entries, assumptions, a.only)
     t0 = time.time()
     rows = manifest_rows(a.mppi, a.rtl, sorted({p[1] for p in plan}), a.out)
     print('equiv: %d mutants of %d entries (%s), changed lines in %.0f s' % (
         len(plan), len(entries), os.path.basename(design.dir), time.time() - t0), flush=True)
 
-    results = {}  # signature -> dict(result, method, depth, seconds, note)
+    results = prove_datapaths(design, plan, rows, a.out, a.timeout)
+    prove_top_level(design, plan, rows, results, a)
+    summary = write_reports(design, entries, plan, matched_count, results, a.out)
+    for g, t, _, _ in summary:
+        print('equiv: %-55s %s' % (g, t))
+    bad = [s for s in summary if s[1].startswith('refuted') or s[1].startswith('stale')]
+    return 1 if bad else 0
+
+
+def make_plan(sites, entries, assumptions, only):
+    """The mutants to prove, (entry glob, signature, module, assumption names), and how many
+    sites each entry matches."""
+    plan, matched_count = [], {}
+    for glob, _ in entries:
+        matched = [s['signature'] for s in sites if fnmatch.fnmatchcase(s['signature'], glob)]
+        matched_count[glob] = len(matched)
+        for sig in matched:
+            if fnmatch.fnmatchcase(sig, only):
+                names = sorted({n for g, ns in assumptions if fnmatch.fnmatchcase(sig, g) for n in ns})
+                plan.append((glob, sig, os.path.splitext(sig.split(':', 1)[0])[0], names))
+    return plan, matched_count
+
+
+def prove_datapaths(design, plan, rows, out, timeout):
+    """signature -> dict(result, method, depth, seconds, note) for the datapath modules' mutants
+    (and the ones with no mutant written)."""
+    results = {}
     # Datapath modules: one collapsed proof per module and assumption set for the identifier
     # substitutions, one per mutant for the rest.
     groups = {}
@@ -483,11 +500,11 @@ def main():
             groups.setdefault(key, []).append(r)
     for (modname, names, kind), grp in sorted(groups.items()):
         mod = design.datapaths[modname]
-        work = os.path.join(a.out, 'proofs', slug('%s_%s_%s' % (modname, '_'.join(names) or 'free',
+        work = os.path.join(out, 'proofs', slug('%s_%s_%s' % (modname, '_'.join(names) or 'free',
                                                                  'batch' if kind == 'batch' else kind)))
         t1 = time.time()
         try:
-            res = prove_collapsed(design, mod, grp, list(names), work, a.timeout)
+            res = prove_collapsed(design, mod, grp, list(names), work, timeout)
         except RuntimeError as e:
             res = {r['signature']: ('unproven (%s)' % e, '') for r in grp}
         secs = (time.time() - t1) / len(grp)
@@ -497,9 +514,12 @@ def main():
         print('equiv: %-58s %4d mutant(s): %s (%.0f s)' % (
             '%s %s' % (modname, kind if kind != 'batch' else 'renames, ' + (','.join(names) or 'free inputs')),
             len(grp), ', '.join('%d %s' % (n, r) for r, n in sorted(
-                __import__('collections').Counter(x[0] for x in res.values()).items())), time.time() - t1), flush=True)
+                collections.Counter(x[0] for x in res.values()).items())), time.time() - t1), flush=True)
+    return results
 
-    # The top level: a bounded miter per mutant.
+
+def prove_top_level(design, plan, rows, results, a):
+    """Adds the top level's mutants to `results`: a bounded miter per mutant."""
     for glob, sig, modname, names in plan:
         if modname != 'mppi_accel' or sig in results:
             continue
@@ -524,14 +544,17 @@ def main():
         results[sig] = res
         print('equiv: %-58s %s (%.0f s)' % (sig, res['result'], wall), flush=True)
 
+
+def write_reports(design, entries, plan, matched_count, results, out):
+    """results.tsv (per mutant), entries.tsv and table.md (per entry: proven when every mutant
+    is, else the weakest result and how many); returns the per-entry rows."""
     cols = ['entry', 'signature', 'module', 'assumptions', 'method', 'result', 'depth', 'seconds', 'note']
-    with open(os.path.join(a.out, 'results.tsv'), 'w') as f:
+    with open(os.path.join(out, 'results.tsv'), 'w') as f:
         f.write('\t'.join(cols) + '\n')
         for glob, sig, modname, names in plan:
             r = dict(results[sig], entry=glob, signature=sig, module=modname, assumptions=','.join(names) or 'none')
             r['seconds'] = round(float(r['seconds']), 2)
             f.write('\t'.join(str(r.get(c, '')).replace('\t', ' ') for c in cols) + '\n')
-    # Per entry: proven when every mutant is; else the weakest result and how many.
     summary = []
     for glob, _ in entries:
         mine = [results[sig] for g, sig, _, _ in plan if g == glob]
@@ -549,18 +572,15 @@ def main():
                                                       for k in kinds[1:]))
         summary.append((glob, text, ','.join(sorted({m['method'] for m in mine})),
                         round(sum(float(m['seconds']) for m in mine), 1)))
-    with open(os.path.join(a.out, 'entries.tsv'), 'w') as f:
+    with open(os.path.join(out, 'entries.tsv'), 'w') as f:
         f.write('entry\tproof\tmethod\tseconds\n')
         for s in summary:
             f.write('\t'.join(map(str, s)) + '\n')
     md = ['Design `%s`; mutants of mutation/equivalent.tsv.' % os.path.basename(design.dir), '',
           '| entry | proof | method | s |', '|---|---|---|---|']
     md += ['| `%s` | %s | %s | %s |' % (g, t.replace('|', '\\|'), m, s) for g, t, m, s in summary]
-    open(os.path.join(a.out, 'table.md'), 'w').write('\n'.join(md) + '\n')
-    for g, t, _, _ in summary:
-        print('equiv: %-55s %s' % (g, t))
-    bad = [s for s in summary if s[1].startswith('refuted') or s[1].startswith('stale')]
-    return 1 if bad else 0
+    open(os.path.join(out, 'table.md'), 'w').write('\n'.join(md) + '\n')
+    return summary
 
 
 if __name__ == '__main__':

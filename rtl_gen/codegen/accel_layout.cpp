@@ -26,7 +26,7 @@ Layout make_layout(const hls::KernelParams& kp, double period_ns, const ModuleDe
   // The loops start while the load runs: the rollout's step t (slot 0) takes its first input at
   // load cycle loops_start + L_seed + L_noise + 1 + t G and reads x0 (readable from cycle 5),
   // u_t (2t + 3) and xref_t (4t + 5), so loops_start + L_seed + L_noise >= 4 and G >= 4 suffice.
-  l.loops_start = std::max(0, 4 - depths.seed - depths.noise);
+  l.loops_start = loops_start(depths);
   if (G < 4) throw std::logic_error("accelerator: G < 4 would read a reference step before its load");
 
   l.pos_w = f.pos.w;
@@ -51,7 +51,7 @@ Layout make_layout(const hls::KernelParams& kp, double period_ns, const ModuleDe
   l.trajectory_w = bits_for(static_cast<long long>(groups) * G);
   l.readers = weighting_readers(l.per_lane);
   l.reader_depth = l.per_lane / l.readers;
-  l.weighting_end = l.reader_depth + depths.weight + (l.readers > 1 ? 1 : 0);
+  l.weighting_end = weighting_end(l.per_lane, depths.weight);
   l.lane_address_w = bits_for(l.reader_depth - 1);
   l.weight_count_w = bits_for(l.weighting_end);
   l.write_count_w = bits_for(2 * N);

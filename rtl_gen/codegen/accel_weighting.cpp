@@ -25,18 +25,19 @@ struct Reader {
 };
 
 // Bank b's sample of the noise row read: step b / 2's word holds {accel, steer}.
-Expr noise_sample(const Layout& l, const Reader& r, int bank) {
-  const int lsb = (bank % 2) * l.noise_w;
-  return slice(index(r("nq"), bank / 2), lsb + l.noise_w - 1, lsb);
+Expr noise_sample(const Reader& r, int bank) {
+  const int lsb = (bank % 2) * r.l.noise_w;
+  return slice(index(r("nq"), bank / 2), lsb + r.l.noise_w - 1, lsb);
 }
 
 std::string product_name(const Reader& r, int bank) { return r.name("p" + std::to_string(bank)); }
 
 // e * w_t of bank `bank` (exact, signed), and its bits in the update format (truncated).
-Section bank_product(const Layout& l, const Reader& r, int bank, std::size_t& lint_waivers) {
+Section bank_product(const Reader& r, int bank, std::size_t& lint_waivers) {
+  const Layout& l = r.l;
   const std::string product = product_name(r, bank);
   const int top = l.product_w - 1, kept = l.product_w - l.product_shift;
-  Item exact = wire(product, bits(l.product_w), binary(signed_(concat({bit(false), r("e")})), "*", signed_(noise_sample(l, r, bank))));
+  Item exact = wire(product, bits(l.product_w), binary(signed_(concat({bit(false), r("e")})), "*", signed_(noise_sample(r, bank))));
   exact.is_signed = true;
   ++lint_waivers;
   const Expr q = slice(ref(product), top, l.product_shift);
@@ -48,8 +49,8 @@ Section bank_product(const Layout& l, const Reader& r, int bank, std::size_t& li
 
 // One reader: registered reads of its cost (at wc) and noise row (at nr), its weight module and
 // its exact MACs into S and acc, cleared outside the weighting.
-Section reader_weighting(const Layout& l, const Reader& r, const Modules& modules, std::size_t& lint_waivers) {
-  const std::string p = lane_prefix(r.lane);
+Section reader_weighting(const Reader& r, const Modules& modules, std::size_t& lint_waivers) {
+  const Layout& l = r.l;
   Section s = {
       reg(r.name("cq"), bits(l.cost_w)),
       reg(r.name("nq"), bits(2 * l.noise_w), {l.N}),
@@ -66,7 +67,7 @@ Section reader_weighting(const Layout& l, const Reader& r, const Modules& module
   for (int t = 0; t < l.N; ++t) reads.push_back(assign(index(r("nq"), t), index(ref(noise_memory(l, r.lane, t, r.index)), ref("nr"))));
   s.push_back(always_ff("ap_clk", std::move(reads)));
   for (int bank = 0; bank < 2 * l.N; ++bank)
-    for (Item& i : bank_product(l, r, bank, lint_waivers)) s.push_back(std::move(i));
+    for (Item& i : bank_product(r, bank, lint_waivers)) s.push_back(std::move(i));
   std::vector<Stmt> mac = {assign(r("S"), add(r("S"), zero_extended(r("e"), l.weight_w, l.weight_sum_w)))};
   for (int bank = 0; bank < 2 * l.N; ++bank)
     mac.push_back(assign(index(r("acc"), bank), add(index(r("acc"), bank), ref(product_name(r, bank) + "_u"))));
@@ -106,7 +107,7 @@ Section weighting_counters(const Layout& l) {
 Section lane_weighting(const Layout& l, int lane, const Modules& modules, std::size_t& lint_waivers) {
   Section s;
   for (int reader = 0; reader < l.readers; ++reader)
-    for (Item& i : reader_weighting(l, Reader{l, lane, reader}, modules, lint_waivers)) s.push_back(std::move(i));
+    for (Item& i : reader_weighting(Reader{l, lane, reader}, modules, lint_waivers)) s.push_back(std::move(i));
   if (l.readers == 2) {
     const std::string p = lane_prefix(lane);
     const Reader r0{l, lane, 0}, r1{l, lane, 1};

@@ -27,10 +27,9 @@ LatencyModel predict_latency(int K, int N, int P, const ModuleDepths& d) {
     }
   }
   const int tree = static_cast<int>(std::ceil(std::log2(static_cast<double>(P))));
-  m.load = 2 + std::max(0, 4 - d.seed - d.noise);  // the rest of the load overlaps the loops
+  m.load = 2 + loops_start(d);  // the rest of the load overlaps the loops
   m.rollout = best + d.seed + d.noise + d.rollout;
-  const int readers = weighting_readers(per_lane);  // with two, their sum is one more cycle
-  m.weighting = per_lane / readers + d.weight + 1 + (readers - 1) + tree;
+  m.weighting = weighting_end(per_lane, d.weight) + 1 + tree;
   m.update = d.tail + 2LL * N + 2;
   m.total = m.load + m.rollout + m.weighting + m.update;
   m.lane_utilisation = static_cast<double>(K) * N / (static_cast<double>(P) * static_cast<double>(m.total));

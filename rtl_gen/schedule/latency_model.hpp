@@ -27,6 +27,17 @@ struct LatencyModel {
 // trajectories split evenly between them (double-rate weighting), else one.
 inline int weighting_readers(int per_lane) { return per_lane % 2 == 0 ? 2 : 1; }
 
+// The weighting counter's last value: each reader's trajectories, the weight latency, and with
+// two readers one more cycle for the register that sums theirs.
+inline int weighting_end(int per_lane, int weight_depth) {
+  const int readers = weighting_readers(per_lane);
+  return per_lane / readers + weight_depth + (readers - 1);
+}
+
+// The load address at which the loops start (ACCELERATOR.md, phase 1): at once when the seed
+// and noise fill covers the first words' arrival (L_seed + L_noise >= 4), else that much later.
+inline int loops_start(const ModuleDepths& d) { return d.seed + d.noise >= 4 ? 0 : 4 - d.seed - d.noise; }
+
 // Chooses G as the G >= max(rollout, noise) depth that minimises the rollout phase (a divisor of
 // K / P if one is close). Throws std::invalid_argument if K is not a multiple of P.
 LatencyModel predict_latency(int K, int N, int P, const ModuleDepths& d);
