@@ -40,6 +40,21 @@ std::string site_line(const rtl::MutationSite& s) {
          std::to_string(s.line) + "\t" + s.description + "\n";
 }
 
+// The sites of the named kinds (all when none is named); a usage error for an unknown name.
+std::vector<rtl::MutationSite> of_kinds(std::vector<rtl::MutationSite> sites, const std::vector<std::string>& kinds) {
+  if (kinds.empty()) return sites;
+  std::string known;
+  for (const rtl::MutationKind k : rtl::kAllMutationKinds) known += (known.empty() ? "" : ", ") + std::string(rtl::kind_name(k));
+  for (const auto& k : kinds)
+    if (std::none_of(std::begin(rtl::kAllMutationKinds), std::end(rtl::kAllMutationKinds),
+                     [&](rtl::MutationKind m) { return rtl::kind_name(m) == k; }))
+      throw CLI::ValidationError("--kinds", "unknown kind '" + k + "' (kinds: " + known + ")");
+  std::erase_if(sites, [&](const rtl::MutationSite& s) {
+    return std::find(kinds.begin(), kinds.end(), rtl::kind_name(s.kind)) == kinds.end();
+  });
+  return sites;
+}
+
 }  // namespace
 
 void register_mutate(CLI::App& app) {
@@ -48,7 +63,7 @@ void register_mutate(CLI::App& app) {
     std::size_t count = 60;
     std::uint64_t seed = 1;
     bool list = false, no_lint = false;
-    std::vector<std::string> select;
+    std::vector<std::string> select, kinds;
   };
   auto o = std::make_shared<Opts>();
   auto* cmd = app.add_subcommand("mutate", "mutants of a generated mppi_accel design (one changed line each) and their manifest");
@@ -57,11 +72,12 @@ void register_mutate(CLI::App& app) {
   cmd->add_option("--count", o->count, "number of mutants")->check(CLI::Range(std::size_t{1}, std::size_t{100000}))->capture_default_str();
   cmd->add_option("--seed", o->seed, "selection seed (the same seed gives the same mutants)")->capture_default_str();
   cmd->add_option("--select", o->select, "exactly these site signatures (see --list; a trailing * matches a prefix), instead of a seeded choice");
+  cmd->add_option("--kinds", o->kinds, "the seeded choice only from these kinds (operator, constant, ..., corner: see --list)");
   cmd->add_flag("--list", o->list, "print every candidate site (signature, kind, stage, file:line, change) and stop");
   cmd->add_flag("--no-lint", o->no_lint, "do not lint the mutants with Verilator");
   cmd->callback([o] {
     const rtl::VerilogDesign d = rtl::load_generated_design(o->rtl);
-    const std::vector<rtl::MutationSite> sites = rtl::find_mutation_sites(d);
+    const std::vector<rtl::MutationSite> sites = of_kinds(rtl::find_mutation_sites(d), o->kinds);
     if (o->list) {
       for (const auto& s : sites) std::fputs(site_line(s).c_str(), stdout);
       return;

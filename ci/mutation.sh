@@ -8,7 +8,8 @@
 #   MUTANTS=60 MUTATION_OUT=build/mutation ci/mutation.sh
 #
 # Other knobs: MUTATION_SEED (1), MUTATION_RTL (build/rtl/accel_paper), MUTATION_PARALLEL
-# (mutants in flight, 2), MUTATION_BUILD_JOBS (make jobs per plugin build, 1), MUTATION_SUBSET
+# (mutants in flight, 2), MUTATION_KINDS (the seeded choice from these kinds only, space-separated:
+# e.g. "timing handshake reset signedness width corner"), MUTATION_BUILD_JOBS (make jobs per plugin build, 1), MUTATION_SUBSET
 # ("--tests 3 --transactions 5"), MUTATION_TIMEOUT (s per regression run, 600), MUTATION_RANDOM
 # (constrained-random tests of 20 transactions for the recorded set's survivors, 10), MUTATION_RESUME=1
 # (keep the mutants and results of the last run; redo the triage and the summary). A kill marked
@@ -365,7 +366,9 @@ main() {
   # MUTATION_RESUME=1: the mutants and their results are kept; only the survivors' triage and
   # the summary are redone (after an edit of mutation/equivalent.tsv, say).
   if [ "$resume" != 1 ]; then
-    "$mppi" mutate --rtl "$rtl" --out "$out/mutants" --count "$count" --seed "$seed" | tee "$out/mutate.txt"
+    local kinds=()
+    for k in ${MUTATION_KINDS:-}; do kinds+=(--kinds "$k"); done
+    "$mppi" mutate --rtl "$rtl" --out "$out/mutants" --count "$count" --seed "$seed" "${kinds[@]}" | tee "$out/mutate.txt"
     echo "mutation: $(( $(wc -l <"$manifest") - 1 )) mutants, $parallel at a time (make -j$build_jobs each); subset: $subset"
     for id in $(tail -n +2 "$manifest" | cut -f1); do
       while [ "$(jobs -rp | wc -l)" -ge "$parallel" ]; do wait -n || true; done

@@ -6,6 +6,7 @@ add_library(mppi_mutation STATIC
   mutation_sites.cpp
   mutation_datapath.cpp
   mutation_top.cpp
+  mutation_top_control.cpp
 )
 target_include_directories(mppi_mutation PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mppi_mutation PUBLIC mppi_rtl_gen mppi_common)

@@ -30,6 +30,12 @@ std::string_view kind_name(MutationKind k) {
     case MutationKind::kSaturation: return "saturation";
     case MutationKind::kAddress: return "address";
     case MutationKind::kFsm: return "fsm";
+    case MutationKind::kTiming: return "timing";
+    case MutationKind::kHandshake: return "handshake";
+    case MutationKind::kReset: return "reset";
+    case MutationKind::kSignedness: return "signedness";
+    case MutationKind::kWidth: return "width";
+    case MutationKind::kCorner: return "corner";
   }
   return "?";
 }

@@ -27,12 +27,22 @@ enum class MutationKind {
   kSaturation,  // a saturating resize or a clamp replaced by plain truncation
   kAddress,     // a memory / register-file / ap_memory address off by one
   kFsm,         // an FSM transition or a loop count off by one
+  // The kinds of faults a protocol-blind or recorded-data-only bench misses (issue 13):
+  kTiming,      // an output valid or enable also high in the state before its own, or while idle
+  kHandshake,   // ap_done/ap_idle/ap_ready widened or narrowed, ap_start not needed, a held ap_start skipping idle
+  kReset,       // a register's clear dropped: in reset (relies on power-up values) or per transaction (on the reset)
+  kSignedness,  // a signed compare made unsigned
+  kWidth,       // an input register or an accumulator one bit narrower
+  kCorner,      // a noise datapath compare's boundary moved by one LSB (< <-> <=): the documented corners
 };
 inline constexpr MutationKind kAllMutationKinds[] = {
     MutationKind::kOperator, MutationKind::kConstant, MutationKind::kPipeline, MutationKind::kValid,
-    MutationKind::kSaturation, MutationKind::kAddress, MutationKind::kFsm};
+    MutationKind::kSaturation, MutationKind::kAddress, MutationKind::kFsm, MutationKind::kTiming,
+    MutationKind::kHandshake, MutationKind::kReset, MutationKind::kSignedness, MutationKind::kWidth,
+    MutationKind::kCorner};
 
-// "operator", "constant", "pipeline", "valid", "saturation", "address", "fsm".
+// "operator", "constant", "pipeline", "valid", "saturation", "address", "fsm", "timing",
+// "handshake", "reset", "signedness", "width", "corner".
 std::string_view kind_name(MutationKind k);
 
 // The design's Verilog files, as lines (without the newline), and the other files a mutant

@@ -57,6 +57,13 @@ bool reads(const Expr& e, const std::string& name) {
   return r;
 }
 
+// Whether e reads node `name` or one of its register copies.
+bool reads_node(const Expr& e, const std::string& name) {
+  bool r = false;
+  visit(e, [&](const Expr& x) { r = r || (x.kind == ExprKind::kRef && split_delay(x.text).first == name); });
+  return r;
+}
+
 // A node's wire: its item and its expression (the declaration's initialiser).
 struct NodeWire {
   std::size_t item = 0;
@@ -71,7 +78,10 @@ class DatapathSites {
     for (std::size_t i = 0; i < m_.items.size(); ++i) {
       const vast::Item& it = m_.items[i];
       if (it.kind != vast::ItemKind::kDecl) continue;
-      for (const auto& d : it.decls) names_.insert(d.name);
+      for (const auto& d : it.decls) {
+        names_.insert(d.name);
+        if (it.is_signed) signed_.insert(d.name);
+      }
       // A node's wire, or a saturating resize's rounded value (its own wire, read once).
       const bool rounded = it.mark.role == "rounded";
       if ((it.mark.role == "node" || rounded) && !it.decls.empty() && it.decls[0].init)
@@ -84,7 +94,7 @@ class DatapathSites {
     for (std::size_t i = 0; i < m_.items.size(); ++i) {
       const vast::Item& it = m_.items[i];
       if (it.kind == vast::ItemKind::kAssign && it.mark.role == "valid") valid_output(i);
-      if (it.kind == vast::ItemKind::kAlways) dropped_registers(i);
+      if (it.kind == vast::ItemKind::kAlways) dropped_registers(i), valid_reset(i);
     }
   }
 
@@ -117,9 +127,46 @@ class DatapathSites {
     if (n.op == "max") swap("<", ">", "max -> min (compare reversed)");
     if (n.op == "const") return constant(n, at);
     if (n.op == "input") return;
+    signedness(n, at);
+    corner(n, at);
     saturation(n, at);
     clamp(n, at);
     pipeline(n, at);
+  }
+
+  // A compare of two signed wires made unsigned ({a} < {b}: a concatenation is unsigned).
+  void signedness(const NodeWire& n, const std::string& at) {
+    if (n.op != "lt" && n.op != "le" && n.op != "min" && n.op != "max") return;
+    const auto signed_compare = [&](const Expr& e) {
+      return e.kind == ExprKind::kBinary && (e.text == "<" || e.text == "<=") && e.args[0].kind == ExprKind::kRef &&
+             e.args[1].kind == ExprKind::kRef && signed_.count(e.args[0].text) && signed_.count(e.args[1].text);
+    };
+    bool any = false;
+    visit(*n.expr, [&](const Expr& e) { any = any || signed_compare(e); });
+    if (!any) return;
+    add(n, MutationKind::kSignedness, n.name + ":unsigned", "signed compare made unsigned" + at,
+        rewritten(*n.expr, signed_compare, [](Expr e) {
+          for (Expr& a : e.args) a = vast::concat({std::move(a)});
+          return e;
+        }));
+  }
+
+  // The noise datapath's decisions against a constant (the zero-state replacement of the seed,
+  // the range steps of -2 ln U1, the quadrant of U2): the boundary moved by one LSB.
+  void corner(const NodeWire& n, const std::string& at) {
+    if (stage_ != 1 || (n.op != "lt" && n.op != "le")) return;
+    const Expr& x = *n.expr;
+    if (x.kind != ExprKind::kBinary || (x.text != "<" && x.text != "<=") || !(is_const(x.args[0]) || is_const(x.args[1])))
+      return;
+    // A clamp's compare (select(v < c, c, v)) is the same at the boundary either way: v = c.
+    const std::string& c = is_const(x.args[0]) ? x.args[0].text : x.args[1].text;
+    for (const auto& [name, user] : nodes_)
+      if (user.op == "select" && user.expr->kind == ExprKind::kTernary && reads_node(user.expr->args[0], n.name) &&
+          (user.expr->args[1].is_ref(c) || user.expr->args[2].is_ref(c)))
+        return;
+    Expr m = x;
+    m.text = x.text == "<" ? "<=" : "<";
+    add(n, MutationKind::kCorner, n.name + ":boundary", "boundary moved: '" + x.text + "' -> '" + m.text + "'" + at, m);
   }
 
   // One bit of the literal flipped, in the window of flip_window.
@@ -211,6 +258,18 @@ class DatapathSites {
                       it.lhs.text + " one cycle ahead of the data (valid_d[" + std::to_string(L - 1) + "], " + file + ")");
   }
 
+  // The valid pipeline not reset: it starts from its power-up value.
+  void valid_reset(std::size_t i) {
+    const vast::Item& it = m_.items[i];
+    if (it.body.size() != 1 || it.body[0].kind != vast::StmtKind::kBlock || it.body[0].body.empty()) return;
+    const vast::Stmt& s = it.body[0].body[0];
+    if (s.kind != vast::StmtKind::kIf || !s.cond.is_ref("rst") || s.body.size() != 1 || !s.body[0].lhs.is_ref("valid_d")) return;
+    vast::Item m = it;
+    m.body[0].body[0].body[0].rhs = vast::ref("valid_d");
+    sites_.add_item(i, m, MutationKind::kReset, stage_, "valid_d:reset:dropped",
+                    "valid_d not reset (its power-up value, " + sites_.file().name + ")");
+  }
+
   // One register taken out of a value's delay line, x_dk <= x_d(k-2) (every later tap shifts).
   void dropped_registers(std::size_t i) {
     const vast::Item& it = m_.items[i];
@@ -233,6 +292,7 @@ class DatapathSites {
   const vast::Module& m_;
   const int stage_;
   std::set<std::string> names_;          // every declared wire and reg
+  std::set<std::string> signed_;         // those declared signed
   std::map<std::string, NodeWire> nodes_;  // by wire name
 };
 

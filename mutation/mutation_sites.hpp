@@ -3,6 +3,8 @@
 // (mutation_top.cpp) share. Both work on the generator's syntax trees.
 #pragma once
 
+#include <map>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -60,8 +62,43 @@ class Sites {
   std::vector<MutationSite>& out_;
 };
 
-// The sites of a datapath module (one line per IR node) and of the top level mppi_accel.v.
+// What the top level's site finders read of its tree: declared widths, arrays, marked ports and
+// registers, the FSM's states, who reads what, and each wire's definition.
+struct TopScan {
+  explicit TopScan(const vast::Module& m);
+  std::map<std::string, int> width, high, readers;
+  std::map<std::string, std::vector<int>> memory;  // arrays but the delay lines: dimensions
+  std::map<std::string, vast::Mark> mark;          // of a register's or wire's declaration
+  std::map<std::string, const vast::Expr*> definition;  // a wire's initialiser or continuous assign
+  std::set<std::string> valid, address, inputs;
+  std::vector<std::string> states;
+};
+
+// Edits of the top level's items: one node of one root replaced, the signature made unique (`#n`
+// on the n-th repeat), the site added to `sites`.
+class TopEdits {
+ public:
+  explicit TopEdits(Sites& sites) : sites_(sites), m_(*sites.file().tree) {}
+  void add(std::size_t item, const vast::RootContext& c, std::size_t node, vast::Expr with, MutationKind k,
+           const std::string& target, const std::string& what);
+  const vast::Module& module() const { return m_; }
+  // The signal a root defines or feeds: a declared wire, an assigned signal, instance.port, or
+  // "if" for a condition.
+  static std::string owner(const vast::Item& it, const vast::RootContext& c);
+  // The array or signal an indexed or sliced expression reads.
+  static std::string base_name(const vast::Expr& e);
+
+ private:
+  Sites& sites_;
+  const vast::Module& m_;
+  std::map<std::string, int> seen_;
+};
+
+// The sites of a datapath module (one line per IR node) and of the top level mppi_accel.v: the
+// structural kinds (mutation_top.cpp) and the protocol, reset, signedness and width kinds
+// (mutation_top_control.cpp).
 void datapath_sites(Sites& sites);
 void top_sites(Sites& sites);
+void top_control_sites(Sites& sites, const TopScan& scan);
 
 }  // namespace mppi::rtl::mutation_detail

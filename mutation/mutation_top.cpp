@@ -27,7 +27,9 @@ std::uint64_t top_of(int width) { return width >= 64 ? ~0ULL : (1ULL << width) -
 
 class TopSites {
  public:
-  explicit TopSites(Sites& sites) : sites_(sites), m_(*sites.file().tree) { scan(); }
+  TopSites(Sites& sites, const TopScan& scan)
+      : edits_(sites), m_(*sites.file().tree), width_(scan.width), high_(scan.high), readers_(scan.readers),
+        memory_(scan.memory), valid_(scan.valid), address_(scan.address), states_(scan.states) {}
 
   void all() {
     for (std::size_t i = 0; i < m_.items.size(); ++i) {
@@ -39,56 +41,7 @@ class TopSites {
   }
 
  private:
-  // Declared widths, memories, valid-like names, the FSM's states, and who reads what.
-  void scan() {
-    for (const auto& p : m_.ports) {
-      width_[p.name] = p.range ? p.range->msb - p.range->lsb + 1 : 1;
-      if (p.mark.role == "valid") valid_.insert(p.name);
-      if (p.mark.role == "address") address_.insert(p.name);
-    }
-    for (const Item& it : m_.items) {
-      if (it.kind == ItemKind::kLocalparam && it.mark.role == "fsm states")
-        for (const auto& e : it.params) states_.push_back(e.name);
-      if (it.kind != ItemKind::kDecl) continue;
-      for (const auto& d : it.decls) {
-        width_[d.name] = it.range ? it.range->msb - it.range->lsb + 1 : 1;
-        high_[d.name] = it.range ? it.range->msb : 0;
-        if (!d.dims.empty() && it.mark.role != "delay line") memory_[d.name] = d.dims;
-        if (it.mark.role == "valid") valid_.insert(d.name);
-      }
-    }
-    for (const Item& it : m_.items) {
-      std::set<std::string> read;
-      vast::for_each_root(it, [&](const Expr& r, const RootContext&) {
-        vast::for_each_node(r, [&](const Expr& e, std::size_t) {
-          if (e.kind == ExprKind::kRef) read.insert(e.text);
-        });
-      });
-      if (it.kind == ItemKind::kDecl)
-        for (const auto& d : it.decls) read.erase(d.name);
-      for (const auto& n : read) ++readers_[n];
-    }
-  }
-
-  // The signal a root defines or feeds, for signatures: a declared wire, an assigned signal,
-  // instance.port, or "if" for a condition.
-  static std::string owner(const Item& it, const RootContext& c) {
-    switch (c.slot) {
-      case Slot::kDeclInit: return c.decl->name;
-      case Slot::kAssignLhs:
-      case Slot::kAssignRhs: return vast::print(it.lhs);
-      case Slot::kLhs:
-      case Slot::kRhs: return base_name(c.stmts.back()->lhs);
-      case Slot::kConnection: return it.name + "." + c.connection->port;
-      case Slot::kIfCond: return "if";
-      default: return "other";
-    }
-  }
-  static std::string base_name(const Expr& e) {
-    const Expr* b = &e;
-    while (!b->args.empty() && (b->kind == ExprKind::kIndex || b->kind == ExprKind::kSlice)) b = &b->args[0];
-    return b->kind == ExprKind::kRef ? b->text : vast::print(e);
-  }
+  static std::string owner(const Item& it, const RootContext& c) { return TopEdits::owner(it, c); }
   // Loop variables of the enclosing for statements (not addresses of the design).
   static std::set<std::string> loop_vars(const RootContext& c) {
     std::set<std::string> r;
@@ -99,16 +52,7 @@ class TopSites {
 
   void add(std::size_t i, const RootContext& c, std::size_t node, Expr with, MutationKind k, const std::string& target,
            const std::string& what) {
-    Item m = m_.items[i];
-    const Expr* root = nullptr;
-    vast::for_each_root(m_.items[i], [&](const Expr& e, const RootContext& rc) {
-      if (rc.index == c.index) root = &e;
-    });
-    vast::replace_root(m, c.index, vast::replace_node(*root, node, std::move(with)));
-    std::string sig = target;
-    // Appended, not "#" + ...: GCC 12 warns falsely (-Wrestrict) on that.
-    if (const int n = seen_[sig]++; n > 0) sig.append("#").append(std::to_string(n));
-    sites_.add_item(i, m, k, c.stage ? c.stage : 2, sig, what + " (" + owner(m_.items[i], c) + ")");
+    edits_.add(i, c, node, std::move(with), k, target, what);
   }
   static Expr with_value(const Expr& lit, std::uint64_t v) { return vast::literal(lit.width, v, lit.base, lit.is_signed); }
 
@@ -212,12 +156,12 @@ class TopSites {
     std::size_t dim = 0;
     const Expr* base = &e.args[0];
     while (base->kind == ExprKind::kIndex) base = &base->args[0], ++dim;
-    if (base->kind != ExprKind::kRef || !memory_.count(base->text) || dim >= memory_[base->text].size()) return;
+    if (base->kind != ExprKind::kRef || !memory_.count(base->text) || dim >= memory_.at(base->text).size()) return;
     const Expr& idx = e.args[1];
     Expr next;
     if (idx.kind == ExprKind::kNumber) {
       const auto k = static_cast<int>(idx.value);
-      next = vast::number(k + 1 < memory_[base->text][dim] ? k + 1 : k - 1);
+      next = vast::number(k + 1 < memory_.at(base->text)[dim] ? k + 1 : k - 1);
     } else if (idx.kind == ExprKind::kRef && vars.count(idx.text)) {
       return;
     } else {
@@ -231,19 +175,22 @@ class TopSites {
         mem + " -> " + base->text + "[" + vast::print(next) + "]");
   }
 
-  Sites& sites_;
+  TopEdits edits_;
   const vast::Module& m_;
-  std::map<std::string, int> width_, high_, readers_, seen_;
-  std::map<std::string, std::vector<int>> memory_;  // arrays but the delay lines: dimensions
-  std::set<std::string> valid_, address_;
-  std::vector<std::string> states_;
+  std::map<std::string, int> width_, high_, readers_;
+  const std::map<std::string, std::vector<int>>& memory_;
+  const std::set<std::string>& valid_;
+  const std::set<std::string>& address_;
+  const std::vector<std::string>& states_;
 };
 
 }  // namespace
 
 void top_sites(Sites& sites) {
   if (!sites.file().tree) throw std::invalid_argument("mutation: " + sites.file().name + " has no syntax tree");
-  TopSites(sites).all();
+  const TopScan scan(*sites.file().tree);
+  TopSites(sites, scan).all();
+  top_control_sites(sites, scan);
 }
 
 }  // namespace mppi::rtl::mutation_detail

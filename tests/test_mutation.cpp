@@ -249,16 +249,54 @@ TEST(Mutation, PaperDesignHasEveryKindInEveryStage) {
     stages[s.kind].insert(s.stage);
     EXPECT_TRUE(signatures.insert(s.signature).second) << "duplicate " << s.signature;
   }
+  // The structural kinds reach every stage; the protocol kinds live where their logic is.
+  const std::map<MutationKind, std::set<int>> expected = {
+      {MutationKind::kTiming, {2, 4}},          {MutationKind::kHandshake, {2, 4}},
+      {MutationKind::kReset, {1, 2, 3, 4}},     {MutationKind::kSignedness, {2, 3, 4}},
+      {MutationKind::kWidth, {1, 2, 3, 4}},     {MutationKind::kCorner, {1}}};
   for (const MutationKind k : kAllMutationKinds) {
-    EXPECT_EQ(stages[k], (std::set<int>{1, 2, 3, 4})) << kind_name(k);
+    const auto e = expected.find(k);
+    const std::set<int> all_stages = {1, 2, 3, 4};
+    EXPECT_EQ(stages[k], e == expected.end() ? all_stages : e->second) << kind_name(k);
   }
   const MutantSelection sel = select_mutants(sites, 60, 1);
   ASSERT_EQ(sel.mutants.size(), 60u);
   std::map<MutationKind, int> per_kind;
   std::map<int, int> per_stage;
   for (const auto& m : sel.mutants) ++per_kind[m.kind], ++per_stage[m.stage];
-  for (const MutationKind k : kAllMutationKinds) EXPECT_GE(per_kind[k], 8) << kind_name(k);
+  for (const MutationKind k : kAllMutationKinds) EXPECT_GE(per_kind[k], 4) << kind_name(k);
   for (int st = 1; st <= 4; ++st) EXPECT_GE(per_stage[st], 12) << "stage " << st;
+}
+
+// The protocol, reset, signedness, width and corner kinds on the generated paper design: each
+// site's exact line.
+TEST(Mutation, ProtocolKindsOnThePaperDesign) {
+  const std::vector<MutationSite> s = find_mutation_sites(paper_design());
+  EXPECT_EQ(mutated(s, "mppi_accel.v:timing:j_min_ap_vld:also_S_WRITE"), "assign j_min_ap_vld = (ap_done) || state == S_WRITE;");
+  EXPECT_EQ(mutated(s, "mppi_accel.v:timing:u_out_ce0:also_idle"), "assign u_out_ce0 = (state == S_WRITE) || ap_idle;");
+  EXPECT_EQ(find(s, "mppi_accel.v:timing:u_out_we0:"), nullptr) << "we0 alone writes nothing";
+  EXPECT_EQ(find(s, "mppi_accel.v:timing:x0_ce0:also_idle"), nullptr) << "the same as also_S_IDLE";
+  EXPECT_EQ(mutated(s, "mppi_accel.v:handshake:ap_idle:low_at_start"), "assign ap_idle = (state == S_IDLE) && !ap_start;");
+  EXPECT_EQ(mutated(s, "mppi_accel.v:handshake:if:ap_start=1'b1"), "S_IDLE: if (1'b1) begin");
+  EXPECT_EQ(mutated(s, "mppi_accel.v:handshake:next:S_IDLE->ap_start?S_LOAD"),
+            "default: state <= ap_start ? S_LOAD : S_IDLE;  // S_DONE: ap_done for one cycle");
+  EXPECT_EQ(mutated(s, "mppi_accel.v:reset:restart:jmin_any:dropped"), "if (state == S_LOAD) jmin_any <= jmin_any;");
+  EXPECT_EQ(mutated(s, "mppi_accel.v:reset:reset:start_d:dropped"),
+            "always @(posedge ap_clk) start_d <= {start_d[110:1], roll_start};");
+  EXPECT_EQ(mutated(s, "tail.v:reset:valid_d:reset:dropped"), "if (rst) valid_d <= valid_d;");
+  EXPECT_NE(find(s, "mppi_accel.v:reset:reset:sl_j:dropped"), nullptr);
+  EXPECT_EQ(find(s, "mppi_accel.v:reset:reset:state:dropped"), nullptr) << "the state's reset is the FSM's";
+  EXPECT_EQ(mutated(s, "mppi_accel.v:signedness:cmin_1:unsigned<"),
+            "wire [31:0] cmin_1 = l1_cost_next < cmin_0 ? l1_cost_next : cmin_0;");
+  EXPECT_EQ(mutated(s, "rollout.v:signedness:rollout_lt_n22:unsigned"),
+            "wire rollout_lt_n22 = {rollout_resize_n20} < {rollout_const_n18};  // stage 0, lt, u1.0");
+  EXPECT_EQ(mutated(s, "mppi_accel.v:width:input:step_r:narrow"), "step_r <= step[30:0];");
+  EXPECT_EQ(mutated(s, "mppi_accel.v:width:accumulator:S_all:narrow"), "S_all <= 27'(l0_S + l1_S + l2_S + l3_S);");
+  EXPECT_EQ(mutated(s, "mppi_accel.v:width:accumulator:l0_acc_0:narrow"),
+            "l0_acc_0[0] <= 34'($signed(33'(l0_acc_0[0] + l0_p0_0_u)));");
+  EXPECT_EQ(find(s, "noise.v:corner:noise_neg2_ln_lt_n25:"), nullptr) << "a clamp's boundary: the same either way";
+  EXPECT_EQ(mutated(s, "seed.v:corner:seed_le_n93:boundary"),
+            "wire seed_le_n93 = seed_fmix32_1_xor_n90 < seed_const_n92;  // stage 11, le, u1.0");
 }
 
 TEST(Mutation, DeterministicPerSeed) {
@@ -304,9 +342,10 @@ TEST(Mutation, RejectedSitesAreReplacedFromTheSamePool) {
   const VerilogDesign& d = paper_design();
   const std::vector<MutationSite> sites = find_mutation_sites(d);
   int calls = 0;
-  const MutantSelection sel = select_mutants(sites, 21, 5, [&](const MutationSite&) { return ++calls % 3 != 0; });
-  EXPECT_EQ(sel.mutants.size(), 21u);
-  EXPECT_EQ(sel.discarded.size(), static_cast<std::size_t>(calls) - 21);
+  const std::size_t count = 3 * std::size(kAllMutationKinds);
+  const MutantSelection sel = select_mutants(sites, count, 5, [&](const MutationSite&) { return ++calls % 3 != 0; });
+  EXPECT_EQ(sel.mutants.size(), count);
+  EXPECT_EQ(sel.discarded.size(), static_cast<std::size_t>(calls) - count);
   std::map<MutationKind, int> per_kind;
   for (const auto& m : sel.mutants) ++per_kind[m.kind];
   for (const MutationKind k : kAllMutationKinds) EXPECT_EQ(per_kind[k], 3) << kind_name(k);

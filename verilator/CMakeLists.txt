@@ -106,7 +106,12 @@ foreach(tag IN ITEMS external ci paper)
     set(deps ${_ext_sources})
   else()
     set(rtl ${MPPI_RTL_ACCEL_DIR}/accel_${tag})
-    set(deps ${rtl}/generated.stamp)
+    # The generated files themselves, not rtl_accel's stamp: the generator rewrites only a file
+    # whose text changed, so an rtl_gen edit that leaves the Verilog alone rebuilds no plugin.
+    set(deps ${rtl}/mppi_accel.v ${rtl}/tail.v ${rtl}/mppi_accel_${tag}_info.h)
+    foreach(m IN LISTS MPPI_RTL_DATAPATHS)
+      list(APPEND deps ${rtl}/${m}.v)
+    endforeach()
   endif()
   # "vcd" stands for the plain flavour: a list holding only an empty string is an empty list, so
   # with -DMPPI_FST_PLUGINS=OFF and no coverage the loop would build no plugin at all.
