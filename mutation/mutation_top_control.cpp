@@ -39,7 +39,12 @@ bool in_then(const Stmt& outer, const Stmt* inner) {
 
 class ControlSites {
  public:
-  ControlSites(Sites& sites, const TopScan& scan) : edits_(sites), m_(*sites.file().tree), scan_(scan) {}
+  ControlSites(Sites& sites, const TopScan& scan) : edits_(sites), m_(*sites.file().tree), scan_(scan) {
+    for (const Item& it : m_.items)
+      vast::for_each_root(it, [&](const Expr& r, const RootContext& c) {
+        if (is_clear(r, c) && !in_reset(c)) cleared_outside_reset_.insert(TopEdits::base_name(c.stmts.back()->lhs));
+      });
+  }
 
   void all() {
     for (std::size_t i = 0; i < m_.items.size(); ++i)
@@ -105,15 +110,20 @@ class ControlSites {
                "next:" + st[0] + "->ap_start?" + st[1], "with ap_start held, " + st[1] + " follows without a cycle in " + st[0]);
   }
 
-  bool in_reset(const RootContext& c) const {
+  static bool in_reset(const RootContext& c) {
     for (std::size_t j = 0; j + 1 < c.stmts.size(); ++j)
       if (c.stmts[j]->kind == StmtKind::kIf && c.stmts[j]->cond.is_ref("ap_rst") && in_then(*c.stmts[j], c.stmts[j + 1]))
         return true;
     return false;
   }
 
-  // A register's clear (r <= literal) replaced by r <= r: in the reset branch the register
-  // starts from its power-up value; elsewhere (a per-transaction restart) it keeps the last
+  static bool is_clear(const Expr& r, const RootContext& c) {
+    return c.slot == Slot::kRhs && r.kind == ExprKind::kLiteral && r.value == 0;
+  }
+
+  // A register's clear (r <= 0) replaced by r <= r: in the reset branch the register starts from
+  // its power-up value (only where nothing else clears it: a register cleared again at each start
+  // does not rely on its reset); elsewhere (a per-transaction restart) it keeps the last
   // transaction's value and so relies on the reset. A reset by ternary loses its reset arm.
   void reset(std::size_t i, const Expr& r, const RootContext& c) {
     if (c.slot != Slot::kRhs) return;
@@ -123,8 +133,9 @@ class ControlSites {
       edits_.add(i, c, 0, r.args[2], MutationKind::kReset, "reset:" + reg + ":dropped", reg + " not reset (its power-up value)");
       return;
     }
-    if (r.kind != ExprKind::kLiteral || r.value != 0 || reg == "state") return;
+    if (!is_clear(r, c) || reg == "state") return;
     const bool at_reset = in_reset(c);
+    if (at_reset && cleared_outside_reset_.count(reg)) return;
     edits_.add(i, c, 0, s.lhs, MutationKind::kReset, (at_reset ? "reset:" : "restart:") + vast::print(s.lhs) + ":dropped",
                at_reset ? reg + " not reset (its power-up value)"
                         : reg + " not cleared outside reset (kept: the reset's value, or the last transaction's)");
@@ -160,17 +171,22 @@ class ControlSites {
                  reg + " one bit narrower (" + port + "'s top bit lost)");
       return;
     }
+    // The accumulators' marks (accel_weighting.cpp) give the width to narrow to.
     if (mark == scan_.mark.end() || mark->second.role != "accumulator" || r.kind != ExprKind::kBinary) return;
+    const int to = mark->second.stage;
+    if (to < 1 || to >= w) return;
     const bool is_signed = mark->second.op == "signed";
-    Expr narrow = vast::cast(w - 1, r);
+    Expr narrow = vast::cast(to, r);
     if (is_signed) narrow = vast::cast(w, vast::signed_(std::move(narrow)));
     edits_.add(i, c, 0, narrow, MutationKind::kWidth, "accumulator:" + reg + ":narrow",
-               reg + std::string(" one bit narrower (") + (is_signed ? "wraps at 2^" + std::to_string(w - 2) : "top bit lost") + ")");
+               reg + " " + std::to_string(to) + " bits wide, not " + std::to_string(w) +
+                   (is_signed ? " (as wide as one term: its growth bits dropped)" : " (one bit short of the sum of all weights at 1.0)"));
   }
 
   TopEdits edits_;
   const vast::Module& m_;
   const TopScan& scan_;
+  std::set<std::string> cleared_outside_reset_;  // registers cleared (<= 0) outside the reset branch
 };
 
 }  // namespace

@@ -284,16 +284,17 @@ TEST(Mutation, ProtocolKindsOnThePaperDesign) {
   EXPECT_EQ(mutated(s, "mppi_accel.v:reset:reset:start_d:dropped"),
             "always @(posedge ap_clk) start_d <= {start_d[110:1], roll_start};");
   EXPECT_EQ(mutated(s, "tail.v:reset:valid_d:reset:dropped"), "if (rst) valid_d <= valid_d;");
-  EXPECT_NE(find(s, "mppi_accel.v:reset:reset:sl_j:dropped"), nullptr);
+  EXPECT_EQ(find(s, "mppi_accel.v:reset:reset:sl_j:dropped"), nullptr) << "sl_j is cleared again at each start";
+  EXPECT_NE(find(s, "mppi_accel.v:reset:restart:sl_j:dropped"), nullptr);
   EXPECT_EQ(find(s, "mppi_accel.v:reset:reset:state:dropped"), nullptr) << "the state's reset is the FSM's";
   EXPECT_EQ(mutated(s, "mppi_accel.v:signedness:cmin_1:unsigned<"),
             "wire [31:0] cmin_1 = l1_cost_next < cmin_0 ? l1_cost_next : cmin_0;");
   EXPECT_EQ(mutated(s, "rollout.v:signedness:rollout_lt_n22:unsigned"),
             "wire rollout_lt_n22 = {rollout_resize_n20} < {rollout_const_n18};  // stage 0, lt, u1.0");
   EXPECT_EQ(mutated(s, "mppi_accel.v:width:input:step_r:narrow"), "step_r <= step[30:0];");
-  EXPECT_EQ(mutated(s, "mppi_accel.v:width:accumulator:S_all:narrow"), "S_all <= 27'(l0_S + l1_S + l2_S + l3_S);");
+  EXPECT_EQ(mutated(s, "mppi_accel.v:width:accumulator:S_all:narrow"), "S_all <= 21'(l0_S + l1_S + l2_S + l3_S);");
   EXPECT_EQ(mutated(s, "mppi_accel.v:width:accumulator:l0_acc_0:narrow"),
-            "l0_acc_0[0] <= 34'($signed(33'(l0_acc_0[0] + l0_p0_0_u)));");
+            "l0_acc_0[0] <= 34'($signed(25'(l0_acc_0[0] + l0_p0_0_u)));");
   EXPECT_EQ(find(s, "noise.v:corner:noise_neg2_ln_lt_n25:"), nullptr) << "a clamp's boundary: the same either way";
   EXPECT_EQ(mutated(s, "seed.v:corner:seed_le_n93:boundary"),
             "wire seed_le_n93 = seed_fmix32_1_xor_n90 < seed_const_n92;  // stage 11, le, u1.0");

@@ -181,6 +181,31 @@ DirectedTest noise_test(Maker& m) {
             "/4 (m2 = " + std::to_string(m2) + "): " + where(k, t),
         step, seed, any);
   }
+  // U1 = 2^-i on the boundary of each normalising step of -2 ln U1 (U1 < 2^-1, 2^-2, 2^-4, 2^-8,
+  // 2^-16) and of a later one (2^-10: 2^-2 after the shift by 8).
+  const int powers[] = {1, 2, 4, 8, 16, 10};
+  for (int i = 0; i < count; ++i) {
+    const int k = traj(i, 1), t = (i * 5 + 3) % N, e = powers[i % 6];
+    const uint32_t m1 = 1u << (24 - e);
+    const uint32_t step = 100u + 977u * static_cast<uint32_t>(index);
+    const uint32_t a = ((m1 - 1u) << 8) | static_cast<uint32_t>(3 + i);
+    const uint32_t seed = seed_for_draw(a, 2 * t, step, static_cast<uint32_t>(k));
+    if ((draw_of(seed, step, static_cast<uint32_t>(k), 2 * t) >> 8) + 1u != m1)
+      throw std::runtime_error("directed: U1 = 2^-" + std::to_string(e) + " not reached");
+    add("U1 = 2^-" + std::to_string(e) + " (m1 = 2^" + std::to_string(24 - e) + "): " + where(k, t), step, seed, any);
+  }
+  // U2 on each octant boundary (m2 = (2q + 1) 2^21): the folded angle at 1/8 turn.
+  for (int i = 0; i < count; ++i) {
+    const int k = traj(i, 2), t = (i * 3 + 1) % N, q = i % 4;
+    const uint32_t m2 = static_cast<uint32_t>(2 * q + 1) << 21;
+    const uint32_t step = 100u + 977u * static_cast<uint32_t>(index);
+    const uint32_t b = (m2 << 8) | static_cast<uint32_t>(9 + i);
+    const uint32_t seed = seed_for_draw(b, 2 * t + 1, step, static_cast<uint32_t>(k));
+    if ((draw_of(seed, step, static_cast<uint32_t>(k), 2 * t + 1) >> 8) != m2)
+      throw std::runtime_error("directed: octant boundary not reached");
+    add("U2 on the octant boundary " + std::to_string(2 * q + 1) + "/8 (m2 = " + std::to_string(m2) + "): " + where(k, t),
+        step, seed, any);
+  }
   return test;
 }
 
@@ -262,6 +287,10 @@ DirectedTest values_test(Maker& m) {
   }, any);
   m.reach(test, "yaw at the wrap: x0 yaw = -pi + 1e-3, reference across it (pi - 0.02)", {0}, [&](double) {
     return cruise(p, 4.0, 0.2, -0.021, -kPi + 1e-3);
+  }, any);
+  // A negative speed (the sign bit of x0's and the reference's velocity).
+  m.reach(test, "rolling backwards: x0 v = -2 m/s, the reference moving backwards too", {0}, [&](double) {
+    return cruise(p, -2.0);
   }, any);
   return test;
 }

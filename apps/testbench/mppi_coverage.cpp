@@ -66,7 +66,7 @@ MppiCoverage::MppiCoverage(const hls::KernelParams& kp, int G) : kp_(kp), G_(G) 
   // Noise corners (noise_corners.hpp): the lane and the slot of the first trajectory at each.
   const std::vector<uvm::Bin> slot_bins = {uvm::Bin::value("first", 0), uvm::Bin::range("interior", 1, std::max(1, G - 2)),
                                            uvm::Bin::value("last", std::max(1, G - 1))};
-  for (const char* corner : {"zero_state", "u1_one", "radius_max", "quadrant"}) {
+  for (const char* corner : {"zero_state", "u1_one", "radius_max", "quadrant", "u1_power", "octant"}) {
     c.coverpoint(std::string("noise_") + corner + "_lane", uvm::uniform_bins("lane", 0, kp.P - 1, static_cast<unsigned>(kp.P)));
     if (G > 2) c.coverpoint(std::string("noise_") + corner + "_slot", slot_bins);
   }
@@ -74,6 +74,12 @@ MppiCoverage::MppiCoverage(const hls::KernelParams& kp, int G) : kp_(kp), G_(G) 
                {uvm::Bin::value("on_0", 0), uvm::Bin::value("on_1q", 1), uvm::Bin::value("on_2q", 2),
                 uvm::Bin::value("on_3q", 3), uvm::Bin::value("below_1q", 4), uvm::Bin::value("below_2q", 5),
                 uvm::Bin::value("below_3q", 6), uvm::Bin::value("below_4q", 7)});
+  // U1 = 2^-i on each normalising step's boundary of -2 ln U1, and at another power.
+  c.coverpoint("noise_u1_power",
+               {uvm::Bin::value("at_2^-1", 1), uvm::Bin::value("at_2^-2", 2), uvm::Bin::value("at_2^-4", 4),
+                uvm::Bin::value("at_2^-8", 8), uvm::Bin::value("at_2^-16", 16), uvm::Bin::range("between_2^-9_2^-15", 9, 15)});
+  c.coverpoint("noise_octant_boundary", {uvm::Bin::value("on_1o", 0), uvm::Bin::value("on_3o", 1),
+                                          uvm::Bin::value("on_5o", 2), uvm::Bin::value("on_7o", 3)});
   // Cost classes: J_min negative (the control term), ordinary, saturated (every cost at the
   // format's maximum: all equal, S = K); the J_min trend from the previous step of the test.
   const int64_t jmax = (int64_t{1} << (kp.fmt.cost.w - 1)) - 1;
@@ -114,11 +120,13 @@ std::vector<std::int64_t> MppiCoverage::values(const AccelTransaction& rtl, cons
   v.push_back(csim.k_min % kp_.P);
   // Noise corners: -1 (in no bin) when none.
   const NoiseCornerHits h = noise_corner_hits(rtl.in.seed, rtl.in.step, kp_.K, kp_.N);
-  for (const std::optional<int>& k : {h.zero_state, h.u1_one, h.radius_max, h.quadrant}) {
+  for (const std::optional<int>& k : {h.zero_state, h.u1_one, h.radius_max, h.quadrant, h.u1_power, h.octant}) {
     v.push_back(k ? *k % kp_.P : -1);
     if (G_ > 2) v.push_back(k ? (*k / kp_.P) % G_ : -1);
   }
   v.push_back(h.quadrant ? h.quadrant_q : -1);
+  v.push_back(h.u1_power ? h.u1_power_i : -1);
+  v.push_back(h.octant ? h.octant_q : -1);
   v.push_back(rtl.j_min);
   v.push_back(prev_j_min ? (rtl.j_min > *prev_j_min) - (rtl.j_min < *prev_j_min) : 99);
   v.push_back(static_cast<int64_t>(rtl.in.step));

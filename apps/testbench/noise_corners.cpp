@@ -1,5 +1,7 @@
 #include "apps/testbench/noise_corners.hpp"
 
+#include <bit>
+
 #include "golden/noise.hpp"
 
 namespace mppi::tb {
@@ -34,6 +36,8 @@ std::string to_string(NoiseCorner c) {
     case NoiseCorner::kU1One: return "u1_one";
     case NoiseCorner::kRadiusMax: return "radius_max";
     case NoiseCorner::kQuadrant: return "quadrant";
+    case NoiseCorner::kU1PowerOfTwo: return "u1_power";
+    case NoiseCorner::kOctant: return "octant";
   }
   return "?";
 }
@@ -82,6 +86,14 @@ NoiseCornerHits noise_corner_hits(uint32_t seed, uint32_t step, int K, int N) {
       if (!h.quadrant && (low == 0u || low == (1u << 22) - 1u)) {
         h.quadrant = k;
         h.quadrant_q = static_cast<int>(u.m2 >> 22) + (low == 0u ? 0 : 4);
+      }
+      if (!h.u1_power && u.m1 > 1u && u.m1 < (1u << 24) && (u.m1 & (u.m1 - 1u)) == 0u) {
+        h.u1_power = k;
+        h.u1_power_i = 24 - std::countr_zero(u.m1);
+      }
+      if (!h.octant && (u.m2 & ((1u << 22) - 1u)) == (1u << 21)) {
+        h.octant = k;
+        h.octant_q = static_cast<int>(u.m2 >> 22);
       }
     }
   }

@@ -6,7 +6,9 @@
 // Corners (chance per trajectory or per draw when random): the zero-state replacement (the second
 // fmix32 gives 0: state0 = 0x6D2B79F5, 2^-32), U1 = 1 exactly (m1 = 2^24: a = 0xFFFFFFxx, R = 0,
 // 2^-24), the largest radius (m1 = 1: a < 2^8, R = 5.768, 2^-24), and U2 on a quadrant boundary
-// (m2 = q 2^22, 2^-24 each).
+// (m2 = q 2^22, 2^-24 each); U1 a power of two 2^-i (m1 = 2^(24 - i), 0 < i < 24: the boundaries of
+// the normalising steps of -2 ln U1, U1 < 2^-16, 2^-8, 2^-4, 2^-2, 2^-1), U2 on an octant boundary
+// (m2 = (2q + 1) 2^21: the folded angle at 1/8 turn, where sin and cos swap).
 #pragma once
 
 #include <cstdint>
@@ -15,7 +17,7 @@
 
 namespace mppi::tb {
 
-enum class NoiseCorner { kZeroState, kU1One, kRadiusMax, kQuadrant };
+enum class NoiseCorner { kZeroState, kU1One, kRadiusMax, kQuadrant, kU1PowerOfTwo, kOctant };
 std::string to_string(NoiseCorner c);
 
 uint32_t fmix32_inverse(uint32_t h);
@@ -35,6 +37,10 @@ struct NoiseCornerHits {
   std::optional<int> zero_state, u1_one, radius_max;  // trajectory k
   std::optional<int> quadrant;  // trajectory k with m2 on a quadrant boundary or just below one
   int quadrant_q = -1;          // 0..3: m2 = q 2^22; 4..7: m2 = (q - 3) 2^22 - 1
+  std::optional<int> u1_power;  // trajectory k with m1 = 2^(24 - i), 0 < i < 24
+  int u1_power_i = -1;          // i: U1 = 2^-i
+  std::optional<int> octant;    // trajectory k with m2 = (2q + 1) 2^21
+  int octant_q = -1;            // q
 };
 NoiseCornerHits noise_corner_hits(uint32_t seed, uint32_t step, int K, int N);
 
