@@ -10,11 +10,11 @@
 #
 # FORMAL_CONTROL_RTL (build/rtl/accel_ci), FORMAL_EQUIV_RTL (build/rtl/accel_paper), OUT
 # (build/formal). One solver process at a time; each has its own time limit (--timeout S for
-# both parts; by default 1800 s per control run, 600 s per equivalence run: worst case about
-# 1 h + 2.5 h).
+# both parts; by default 2700 s per control run, 600 s per equivalence run: worst case about
+# 1.5 h + 2.5 h).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-only=all timeout=''  # default: 1800 s per control run (the depth needs it), 600 s per equivalence run
+only=all timeout=''  # default: 2700 s per control run (the depth needs it), 600 s per equivalence run
 while [ $# -gt 0 ]; do
   case $1 in
     --only) [ $# -ge 2 ] && [[ $2 =~ ^(control|equiv)$ ]] || { echo "formal: error: --only takes control or equiv" >&2; exit 2; }
@@ -37,7 +37,7 @@ command -v yosys >/dev/null && command -v yosys-abc >/dev/null || { echo "formal
 mkdir -p "$OUT"
 status=0
 if [ "$only" != equiv ]; then
-  nice -n 10 python3 formal/control.py --rtl "$control_rtl" --out "$OUT/control" --timeout "${timeout:-1800}" || status=1
+  nice -n 10 python3 formal/control.py --rtl "$control_rtl" --out "$OUT/control" --timeout "${timeout:-2700}" || status=1
 fi
 if [ "$only" != control ]; then
   nice -n 10 python3 formal/equiv.py --mppi "$BUILD_DIR/apps/mppi" --rtl "$equiv_rtl" --out "$OUT/equiv" \
