@@ -109,103 +109,117 @@ uint32_t draw_of(uint32_t seed, uint32_t step, uint32_t k, int draw) {
   return w;
 }
 
-// The noise corners in every lane and in first, middle and last slots: trajectory
-// k = lane + P (slot + G group).
-DirectedTest noise_test(Maker& m) {
-  DirectedTest test = new_test(m.p(), "directed_noise");
-  const int P = m.P(), G = m.G(), K = m.p().K, N = m.p().N;
-  const int groups = std::max(1, (K + P * G - 1) / (P * G));
-  // The i-th target of a corner: lanes in turn (shifted by the corner), slots first, last, middle,
-  // second in turn, groups in turn.
-  auto traj = [&](int i, int shift) {
-    const int lane = (i + shift) % P;
-    const int slots[] = {0, G - 1, G / 2, 1 % G};
-    const int slot = slots[(i + i / P) % 4];
-    int k = lane + P * (slot + G * (i % groups));
-    if (k >= K) k = lane + P * slot;
-    return std::min(k, K - 1);
-  };
-  auto where = [&](int k, int t) {
-    return "trajectory " + std::to_string(k) + " (lane " + std::to_string(k % P) + ", slot " +
-           std::to_string((k / P) % G) + ")" + (t >= 0 ? ", horizon step " + std::to_string(t) : std::string());
-  };
-  int index = 0;
-  auto add = [&](const std::string& what, uint32_t step, uint32_t seed, const std::function<bool(const Run&)>& want) {
-    m.reach(test, what, {0.0}, [&](double) {
-      StepInput in = cruise(m.p(), 4.0, 0.2, 0.02, 0.3 + 0.1 * index);
+// Places noise corners in every lane and in first, middle and last slots (trajectory
+// k = lane + P (slot + G group)): one transaction per corner, its seed chosen so that the corner
+// occurs in trajectory k, its noise step distinct per transaction.
+class NoiseCornerPlacer {
+ public:
+  NoiseCornerPlacer(Maker& m, DirectedTest& test)
+      : m_(m), test_(test), P_(m.P()), G_(m.G()), K_(m.p().K), N_(m.p().N),
+        groups_(std::max(1, (K_ + P_ * G_ - 1) / (P_ * G_))) {}
+
+  int count() const { return P_ + 2; }  // every lane, and the slots cycled
+  int N() const { return N_; }
+  // The i-th target of a corner: lanes in turn (shifted by the corner), slots first, last,
+  // middle, second in turn, groups in turn.
+  int trajectory(int i, int shift) const {
+    const int lane = (i + shift) % P_;
+    const int slots[] = {0, G_ - 1, G_ / 2, 1 % G_};
+    const int slot = slots[(i + i / P_) % 4];
+    int k = lane + P_ * (slot + G_ * (i % groups_));
+    if (k >= K_) k = lane + P_ * slot;
+    return std::min(k, K_ - 1);
+  }
+  uint32_t next_step() const { return 100u + 977u * static_cast<uint32_t>(index_); }
+  std::string where(int k, int t) const {
+    return "trajectory " + std::to_string(k) + " (lane " + std::to_string(k % P_) + ", slot " +
+           std::to_string((k / P_) % G_) + ")" + (t >= 0 ? ", horizon step " + std::to_string(t) : std::string());
+  }
+  void add(const std::string& what, uint32_t step, uint32_t seed) {
+    m_.reach(test_, what, {0.0}, [&](double) {
+      StepInput in = cruise(m_.p(), 4.0, 0.2, 0.02, 0.3 + 0.1 * index_);
       in.seed = seed;
       in.step = step;
       return in;
-    }, want);
-    ++index;
-  };
-  auto any = [](const Run&) { return true; };
-  const int count = P + 2;  // every lane, and the slots cycled
-  for (int i = 0; i < count; ++i) {
-    const int k = traj(i, 0);
-    const uint32_t step = 100u + 977u * static_cast<uint32_t>(index);
+    }, [](const Run&) { return true; });
+    ++index_;
+  }
+  // Trajectory k's draw `draw` (2t: a, giving m1; 2t + 1: b, giving m2) made `word`, checked.
+  void add_draw(const std::string& what, int k, int t, int draw, uint32_t word) {
+    const uint32_t step = next_step();
+    const uint32_t seed = seed_for_draw(word, draw, step, static_cast<uint32_t>(k));
+    if (draw_of(seed, step, static_cast<uint32_t>(k), draw) != word) throw std::runtime_error("directed: not reached: " + what);
+    add(what + ": " + where(k, t), step, seed);
+  }
+
+ private:
+  Maker& m_;
+  DirectedTest& test_;
+  const int P_, G_, K_, N_, groups_;
+  int index_ = 0;
+};
+
+// The zero-state replacement of the seeding.
+void zero_state_corners(NoiseCornerPlacer& c) {
+  for (int i = 0; i < c.count(); ++i) {
+    const int k = c.trajectory(i, 0);
+    const uint32_t step = c.next_step();
     const uint32_t seed = seed_for_zero_state(step, static_cast<uint32_t>(k));
     if (noise::trajectory_state(seed, step, static_cast<uint32_t>(k)) != noise::kZeroSeedReplacement)
       throw std::runtime_error("directed: zero state not reached");
-    add("zero-state replacement: " + where(k, -1), step, seed, any);
+    c.add("zero-state replacement: " + c.where(k, -1), step, seed);
   }
-  for (int i = 0; i < count; ++i) {
-    const int k = traj(i, 1), t = (i * 5) % N;
-    const uint32_t step = 100u + 977u * static_cast<uint32_t>(index);
-    const uint32_t a = 0xFFFFFF00u | static_cast<uint32_t>(17 * i);
-    const uint32_t seed = seed_for_draw(a, 2 * t, step, static_cast<uint32_t>(k));
-    if ((draw_of(seed, step, static_cast<uint32_t>(k), 2 * t) >> 8) + 1u != (1u << 24))
-      throw std::runtime_error("directed: U1 = 1 not reached");
-    add("U1 = 1 (m1 = 2^24, R = 0): " + where(k, t), step, seed, any);
+}
+
+// U1 = 1 (R = 0) and U1 = 2^-24 (the largest radius).
+void u1_end_corners(NoiseCornerPlacer& c) {
+  for (int i = 0; i < c.count(); ++i)
+    c.add_draw("U1 = 1 (m1 = 2^24, R = 0)", c.trajectory(i, 1), (i * 5) % c.N(), 2 * ((i * 5) % c.N()),
+               0xFFFFFF00u | static_cast<uint32_t>(17 * i));
+  for (int i = 0; i < c.count(); ++i) {
+    const int t = (i * 3 + c.N() - 1) % c.N();
+    c.add_draw("largest radius (m1 = 1, R = 5.768)", c.trajectory(i, 2), t, 2 * t, 1u + static_cast<uint32_t>(i * 37 % 255));
   }
-  for (int i = 0; i < count; ++i) {
-    const int k = traj(i, 2), t = (i * 3 + N - 1) % N;
-    const uint32_t step = 100u + 977u * static_cast<uint32_t>(index);
-    const uint32_t a = 1u + static_cast<uint32_t>(i * 37 % 255);
-    const uint32_t seed = seed_for_draw(a, 2 * t, step, static_cast<uint32_t>(k));
-    if ((draw_of(seed, step, static_cast<uint32_t>(k), 2 * t) >> 8) != 0u)
-      throw std::runtime_error("directed: the largest radius not reached");
-    add("largest radius (m1 = 1, R = 5.768): " + where(k, t), step, seed, any);
-  }
-  // U2 on each quadrant boundary (m2 = q 2^22) and just below the next (q 2^22 + 2^22 - 1).
+}
+
+// U2 on each quadrant boundary (m2 = q 2^22) and just below the next (q 2^22 + 2^22 - 1).
+void quadrant_corners(NoiseCornerPlacer& c) {
   for (int i = 0; i < 8; ++i) {
-    const int k = traj(i, 3), t = (i * 7) % N, q = i % 4;
+    const int t = (i * 7) % c.N(), q = i % 4;
     const bool below = i >= 4;
     const uint32_t m2 = below ? (static_cast<uint32_t>(q + 1) << 22) - 1u : static_cast<uint32_t>(q) << 22;
-    const uint32_t step = 100u + 977u * static_cast<uint32_t>(index);
-    const uint32_t b = (m2 << 8) | static_cast<uint32_t>(5 + i);
-    const uint32_t seed = seed_for_draw(b, 2 * t + 1, step, static_cast<uint32_t>(k));
-    if ((draw_of(seed, step, static_cast<uint32_t>(k), 2 * t + 1) >> 8) != m2)
-      throw std::runtime_error("directed: quadrant boundary not reached");
-    add(std::string("U2 ") + (below ? "just below " : "on ") + "the quadrant boundary " + std::to_string(below ? q + 1 : q) +
-            "/4 (m2 = " + std::to_string(m2) + "): " + where(k, t),
-        step, seed, any);
+    c.add_draw(std::string("U2 ") + (below ? "just below " : "on ") + "the quadrant boundary " +
+                   std::to_string(below ? q + 1 : q) + "/4 (m2 = " + std::to_string(m2) + ")",
+               c.trajectory(i, 3), t, 2 * t + 1, (m2 << 8) | static_cast<uint32_t>(5 + i));
   }
-  // U1 = 2^-i on the boundary of each normalising step of -2 ln U1 (U1 < 2^-1, 2^-2, 2^-4, 2^-8,
-  // 2^-16) and of a later one (2^-10: 2^-2 after the shift by 8).
+}
+
+// U1 = 2^-i on the boundary of each normalising step of -2 ln U1 (U1 < 2^-1, 2^-2, 2^-4, 2^-8,
+// 2^-16) and of a later one (2^-10: 2^-2 after the shift by 8); U2 on each octant boundary
+// (m2 = (2q + 1) 2^21: the folded angle at 1/8 turn).
+void power_and_octant_corners(NoiseCornerPlacer& c) {
   const int powers[] = {1, 2, 4, 8, 16, 10};
-  for (int i = 0; i < count; ++i) {
-    const int k = traj(i, 1), t = (i * 5 + 3) % N, e = powers[i % 6];
+  for (int i = 0; i < c.count(); ++i) {
+    const int t = (i * 5 + 3) % c.N(), e = powers[i % 6];
     const uint32_t m1 = 1u << (24 - e);
-    const uint32_t step = 100u + 977u * static_cast<uint32_t>(index);
-    const uint32_t a = ((m1 - 1u) << 8) | static_cast<uint32_t>(3 + i);
-    const uint32_t seed = seed_for_draw(a, 2 * t, step, static_cast<uint32_t>(k));
-    if ((draw_of(seed, step, static_cast<uint32_t>(k), 2 * t) >> 8) + 1u != m1)
-      throw std::runtime_error("directed: U1 = 2^-" + std::to_string(e) + " not reached");
-    add("U1 = 2^-" + std::to_string(e) + " (m1 = 2^" + std::to_string(24 - e) + "): " + where(k, t), step, seed, any);
+    c.add_draw("U1 = 2^-" + std::to_string(e) + " (m1 = 2^" + std::to_string(24 - e) + ")", c.trajectory(i, 1), t, 2 * t,
+               ((m1 - 1u) << 8) | static_cast<uint32_t>(3 + i));
   }
-  // U2 on each octant boundary (m2 = (2q + 1) 2^21): the folded angle at 1/8 turn.
-  for (int i = 0; i < count; ++i) {
-    const int k = traj(i, 2), t = (i * 3 + 1) % N, q = i % 4;
+  for (int i = 0; i < c.count(); ++i) {
+    const int t = (i * 3 + 1) % c.N(), q = i % 4;
     const uint32_t m2 = static_cast<uint32_t>(2 * q + 1) << 21;
-    const uint32_t step = 100u + 977u * static_cast<uint32_t>(index);
-    const uint32_t b = (m2 << 8) | static_cast<uint32_t>(9 + i);
-    const uint32_t seed = seed_for_draw(b, 2 * t + 1, step, static_cast<uint32_t>(k));
-    if ((draw_of(seed, step, static_cast<uint32_t>(k), 2 * t + 1) >> 8) != m2)
-      throw std::runtime_error("directed: octant boundary not reached");
-    add("U2 on the octant boundary " + std::to_string(2 * q + 1) + "/8 (m2 = " + std::to_string(m2) + "): " + where(k, t),
-        step, seed, any);
+    c.add_draw("U2 on the octant boundary " + std::to_string(2 * q + 1) + "/8 (m2 = " + std::to_string(m2) + ")",
+               c.trajectory(i, 2), t, 2 * t + 1, (m2 << 8) | static_cast<uint32_t>(9 + i));
   }
+}
+
+DirectedTest noise_test(Maker& m) {
+  DirectedTest test = new_test(m.p(), "directed_noise");
+  NoiseCornerPlacer c(m, test);
+  zero_state_corners(c);
+  u1_end_corners(c);
+  quadrant_corners(c);
+  power_and_octant_corners(c);
   return test;
 }
 
