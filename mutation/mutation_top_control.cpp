@@ -154,8 +154,8 @@ class ControlSites {
     });
   }
 
-  // One bit narrower: a register loaded from an input port (its top bit lost, read as zero), an
-  // unsigned sum (its top bit lost) or a two's complement accumulator (wrapping one bit lower).
+  // Narrower: a register loaded from an input port by one bit (its top bit lost, read as zero), a
+  // weight sum to one bit short of its largest value (its mark: accel_weighting.cpp).
   void width(std::size_t i, const Expr& r, const RootContext& c) {
     if (c.slot != Slot::kRhs) return;
     const std::string reg = TopEdits::base_name(c.stmts.back()->lhs);
@@ -175,12 +175,8 @@ class ControlSites {
     if (mark == scan_.mark.end() || mark->second.role != "accumulator" || r.kind != ExprKind::kBinary) return;
     const int to = mark->second.stage;
     if (to < 1 || to >= w) return;
-    const bool is_signed = mark->second.op == "signed";
-    Expr narrow = vast::cast(to, r);
-    if (is_signed) narrow = vast::cast(w, vast::signed_(std::move(narrow)));
-    edits_.add(i, c, 0, narrow, MutationKind::kWidth, "accumulator:" + reg + ":narrow",
-               reg + " " + std::to_string(to) + " bits wide, not " + std::to_string(w) +
-                   (is_signed ? " (as wide as one term: its growth bits dropped)" : " (one bit short of the sum of all weights at 1.0)"));
+    edits_.add(i, c, 0, vast::cast(to, r), MutationKind::kWidth, "accumulator:" + reg + ":narrow",
+               reg + " " + std::to_string(to) + " bits wide, not " + std::to_string(w) + " (one bit short of the sum of all weights at 1.0)");
   }
 
   TopEdits edits_;

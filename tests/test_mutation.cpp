@@ -293,8 +293,8 @@ TEST(Mutation, ProtocolKindsOnThePaperDesign) {
             "wire rollout_lt_n22 = {rollout_resize_n20} < {rollout_const_n18};  // stage 0, lt, u1.0");
   EXPECT_EQ(mutated(s, "mppi_accel.v:width:input:step_r:narrow"), "step_r <= step[30:0];");
   EXPECT_EQ(mutated(s, "mppi_accel.v:width:accumulator:S_all:narrow"), "S_all <= 21'(l0_S + l1_S + l2_S + l3_S);");
-  EXPECT_EQ(mutated(s, "mppi_accel.v:width:accumulator:l0_acc_0:narrow"),
-            "l0_acc_0[0] <= 34'($signed(25'(l0_acc_0[0] + l0_p0_0_u)));");
+  EXPECT_EQ(mutated(s, "mppi_accel.v:width:accumulator:l0_S_0:narrow"), "l0_S_0 <= 18'(l0_S_0 + {15'd0, l0_e_0});");
+  EXPECT_EQ(find(s, "mppi_accel.v:width:accumulator:l0_acc_0:"), nullptr) << "the weighted noise sums never overflow";
   EXPECT_EQ(find(s, "noise.v:corner:noise_neg2_ln_lt_n25:"), nullptr) << "a clamp's boundary: the same either way";
   EXPECT_EQ(mutated(s, "seed.v:corner:seed_le_n93:boundary"),
             "wire seed_le_n93 = seed_fmix32_1_xor_n90 < seed_const_n92;  // stage 11, le, u1.0");

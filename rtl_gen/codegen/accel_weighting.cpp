@@ -19,15 +19,13 @@ int ceil_log2(int n) {
   return b;
 }
 
-// Marks for the mutant generator (mutation/): the width a width mutant narrows a sum of n terms
-// to. A weight sum (unsigned, each term at most 1.0) to one bit short of n * 1.0; the weighted
-// noise sums (two's complement) to the width of one term, their growth bits dropped (one bit
-// fewer than the bound needs is never reached: the bound is n times the largest |e w|).
+// The mark for the mutant generator (mutation/): the width a width mutant narrows a weight sum of
+// n terms to, one bit short of n * 1.0 (each weight is at most 1.0, and the directed inputs
+// reach all n at 1.0). The weighted noise sums get no such mark: even a sum as wide as one term
+// (paper: s25.18, +-64) holds a reader's 64 weighted samples, the largest 8.2 (5.77 sigma_accel)
+// and their sum's standard deviation 11.3 with every weight 1.0 (a mutation run: it survived).
 Mark sum_mark(const Layout& l, const std::string& name, int n) {
   return Mark{"accumulator", name, "unsigned", l.weight_w + ceil_log2(n) - 1};
-}
-Mark accumulator_mark(const Layout& l, const std::string& name) {
-  return Mark{"accumulator", name, "signed", l.product_w - l.product_shift};
 }
 
 Expr each_bank(const Layout& l) { return lt(ref("b"), number(2 * l.N)); }
@@ -77,7 +75,7 @@ Section reader_weighting(const Reader& r, const Modules& modules, std::size_t& l
                   {{"clk", ref("ap_clk")}, {"rst", ref("ap_rst")}, {"in_valid", ref("rd_valid").with_mark(mark("valid", r.name("weight") + ".in_valid"))},
                    {"J", r("cq")}, {"Jmin", ref("j_min")}, {"out_valid", r("e_valid")}, {"e", r("e")}}),
       reg(r.name("S"), bits(l.weight_sum_w)).with_mark(sum_mark(l, r.name("S"), l.K / (l.P * l.readers))),
-      reg(r.name("acc"), bits(l.update_w), {2 * l.N}).with_mark(accumulator_mark(l, r.name("acc"))),
+      reg(r.name("acc"), bits(l.update_w), {2 * l.N}),
   };
   std::vector<Stmt> reads = {
       if_(ref("wc_issue"), {assign(r("cq"), index(r("cmem"), low_bits(ref("wc"), l.weight_count_w, l.lane_address_w)))})};
@@ -129,7 +127,7 @@ Section lane_weighting(const Layout& l, int lane, const Modules& modules, std::s
     const std::string p = lane_prefix(lane);
     const Reader r0{l, lane, 0}, r1{l, lane, 1};
     s.push_back(reg(p + "S", bits(l.weight_sum_w)).with_mark(sum_mark(l, p + "S", l.K / l.P)));
-    s.push_back(reg(p + "acc", bits(l.update_w), {2 * l.N}).with_mark(accumulator_mark(l, p + "acc")));
+    s.push_back(reg(p + "acc", bits(l.update_w), {2 * l.N}));
     s.push_back(always_ff("ap_clk", {assign(ref(p + "S"), add(r0("S"), r1("S"))),
                                      for_("b", number(0), each_bank(l), next_bank(),
                                           {assign(index(ref(p + "acc"), ref("b")), add(index(r0("acc"), ref("b")), index(r1("acc"), ref("b"))))})}));
@@ -147,7 +145,7 @@ Section lane_sum_tree(const Layout& l) {
   // Lane sums: exact, so one registered adder stage of all lanes gives the kernel's bits.
   Section s = {
       reg("S_all", bits(l.weight_sum_w)).with_mark(sum_mark(l, "S_all", l.K)),
-      reg("acc_all", bits(l.update_w), {2 * l.N}).with_mark(accumulator_mark(l, "acc_all")),
+      reg("acc_all", bits(l.update_w), {2 * l.N}),
       always_ff("ap_clk", {block({if_(eq(ref("state"), ref("S_TREE")),
                                       {assign(ref("S_all"), S),
                                        for_("b", number(0), each_bank(l), next_bank(), {assign(index(ref("acc_all"), ref("b")), acc)})})})}),
