@@ -133,6 +133,7 @@ module_check() {
   if ! cmake -S "$root/tests/rtl_datapaths" -B "$d/build" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" \
          -DMPPI_SOURCE_DIR="$root" -DMPPI_DATAPATHS_DIR="$d/src" -DMPPI_DATAPATHS_DIR_4NS="$dp"_4ns \
          -DMPPI_RTL_GEN_LIB="$root/$build_dir/rtl_gen/libmppi_rtl_gen.a" -DMPPI_HLS_LIB="$root/$build_dir/hls/libmppi_hls.a" \
+         -DMPPI_COMMON_LIB="$root/$build_dir/common/libmppi_common.a" \
          -DMPPI_VERILATOR_OPT=-O1 >"$d/configure.log" 2>&1 ||
      ! cmake --build "$d/build" -j 2 >"$d/build.log" 2>&1; then
     echo "module test did not build ($d/configure.log, build.log)"
