@@ -40,15 +40,19 @@ std::string site_line(const rtl::MutationSite& s) {
          std::to_string(s.line) + "\t" + s.description + "\n";
 }
 
-// The sites of the named kinds (all when none is named); a usage error for an unknown name.
-std::vector<rtl::MutationSite> of_kinds(std::vector<rtl::MutationSite> sites, const std::vector<std::string>& kinds) {
-  if (kinds.empty()) return sites;
+// A usage error for a name that is not a mutation kind.
+void check_kinds(const std::vector<std::string>& kinds) {
   std::string known;
   for (const rtl::MutationKind k : rtl::kAllMutationKinds) known += (known.empty() ? "" : ", ") + std::string(rtl::kind_name(k));
   for (const auto& k : kinds)
     if (std::none_of(std::begin(rtl::kAllMutationKinds), std::end(rtl::kAllMutationKinds),
                      [&](rtl::MutationKind m) { return rtl::kind_name(m) == k; }))
       throw CLI::ValidationError("--kinds", "unknown kind '" + k + "' (kinds: " + known + ")");
+}
+
+// The sites of the named kinds (all when none is named).
+std::vector<rtl::MutationSite> of_kinds(std::vector<rtl::MutationSite> sites, const std::vector<std::string>& kinds) {
+  if (kinds.empty()) return sites;
   std::erase_if(sites, [&](const rtl::MutationSite& s) {
     return std::find(kinds.begin(), kinds.end(), rtl::kind_name(s.kind)) == kinds.end();
   });
@@ -76,6 +80,7 @@ void register_mutate(CLI::App& app) {
   cmd->add_flag("--list", o->list, "print every candidate site (signature, kind, stage, file:line, change) and stop");
   cmd->add_flag("--no-lint", o->no_lint, "do not lint the mutants with Verilator");
   cmd->callback([o] {
+    check_kinds(o->kinds);  // before the design: a usage error first
     const rtl::VerilogDesign d = rtl::load_generated_design(o->rtl);
     const std::vector<rtl::MutationSite> sites = of_kinds(rtl::find_mutation_sites(d), o->kinds);
     if (o->list) {
