@@ -16,9 +16,6 @@ namespace mppi::rtl::mutation_detail {
 
 namespace {
 
-using vast::Expr;
-using vast::ExprKind;
-
 int datapath_stage(const std::string& file) {
   static const std::map<std::string, int> stages = {
       {"seed.v", 1}, {"noise.v", 1}, {"rollout.v", 2}, {"weight.v", 3}, {"tail.v", 4}};

@@ -28,16 +28,6 @@ std::vector<int> flip_window(const vast::Expr& e) {
   return r;
 }
 
-}  // namespace mppi::rtl::mutation_detail
-
-namespace mppi::rtl::mutation_detail {
-
-using vast::Expr;
-using vast::ExprKind;
-using vast::Item;
-using vast::ItemKind;
-using vast::Slot;
-
 TopScan::TopScan(const vast::Module& m) {
   for (const auto& p : m.ports) {
     width[p.name] = p.range ? p.range->msb - p.range->lsb + 1 : 1;

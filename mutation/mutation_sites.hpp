@@ -15,6 +15,15 @@
 
 namespace mppi::rtl::mutation_detail {
 
+using vast::Expr;
+using vast::ExprKind;
+using vast::Item;
+using vast::ItemKind;
+using vast::RootContext;
+using vast::Slot;
+using vast::Stmt;
+using vast::StmtKind;
+
 std::string trim(std::string_view s);
 bool starts_with(std::string_view s, std::string_view p);
 bool ends_with(std::string_view s, std::string_view p);
@@ -72,6 +81,11 @@ struct TopScan {
   std::map<std::string, const vast::Expr*> definition;  // a wire's initialiser or continuous assign
   std::set<std::string> valid, address, inputs;
   std::vector<std::string> states;
+  // m's value for key, 0 when it has none (a name nobody reads, a port without a range).
+  static int get(const std::map<std::string, int>& m, const std::string& key) {
+    const auto it = m.find(key);
+    return it == m.end() ? 0 : it->second;
+  }
 };
 
 // Edits of the top level's items: one node of one root replaced, the signature made unique (`#n`

@@ -16,26 +16,18 @@ namespace mppi::rtl::mutation_detail {
 
 namespace {
 
-using vast::Expr;
-using vast::ExprKind;
-using vast::Item;
-using vast::ItemKind;
-using vast::RootContext;
-using vast::Slot;
-
 std::uint64_t top_of(int width) { return width >= 64 ? ~0ULL : (1ULL << width) - 1; }
 
 class TopSites {
  public:
   TopSites(Sites& sites, const TopScan& scan)
-      : edits_(sites), m_(*sites.file().tree), width_(scan.width), high_(scan.high), readers_(scan.readers),
-        memory_(scan.memory), valid_(scan.valid), address_(scan.address), states_(scan.states) {}
+      : edits_(sites), m_(*sites.file().tree), s_(scan) {}
 
   void all() {
     for (std::size_t i = 0; i < m_.items.size(); ++i) {
       const Item& it = m_.items[i];
       if (it.kind == ItemKind::kLocalparam) continue;
-      if (it.kind == ItemKind::kDecl && readers_[it.decls.at(0).name] == 0) continue;  // waveform-only wires
+      if (it.kind == ItemKind::kDecl && TopScan::get(s_.readers, it.decls.at(0).name) == 0) continue;  // waveform-only wires
       vast::for_each_root(it, [&](const Expr& root, const RootContext& c) { this->root(i, root, c); });
     }
   }
@@ -64,16 +56,16 @@ class TopSites {
     const bool transition = c.slot == Slot::kRhs && c.stmts.back()->lhs.is_ref("state") &&
                             std::any_of(c.stmts.begin(), c.stmts.end(), [](const vast::Stmt* s) { return s->mark.role == "fsm"; });
     // Whole-root sites: a valid bit stuck; an ap_memory address off by one.
-    const bool valid_root = (c.slot == Slot::kDeclInit || c.slot == Slot::kAssignRhs || c.slot == Slot::kRhs) && valid_.count(who);
+    const bool valid_root = (c.slot == Slot::kDeclInit || c.slot == Slot::kAssignRhs || c.slot == Slot::kRhs) && s_.valid.count(who);
     if (valid_root || (c.slot == Slot::kConnection && r.mark.role == "valid"))
       for (const bool v : {false, true}) {
         const std::string name = c.slot == Slot::kConnection ? r.mark.target : who;
         add(i, c, 0, vast::bit(v), MutationKind::kValid, name + "=" + vast::print(vast::bit(v)),
             name + " stuck at " + (v ? "1" : "0"));
       }
-    if (c.slot == Slot::kAssignRhs && address_.count(who))
+    if (c.slot == Slot::kAssignRhs && s_.address.count(who))
       for (const char* op : {"+", "-"})
-        add(i, c, 0, vast::binary(r, op, vast::dec(width_[who], 1)), MutationKind::kAddress,
+        add(i, c, 0, vast::binary(r, op, vast::dec(TopScan::get(s_.width, who), 1)), MutationKind::kAddress,
             who + op + "1", who + " " + op + " 1");
 
     vast::for_each_node(r, [&](const Expr& e, std::size_t n) {
@@ -121,9 +113,9 @@ class TopSites {
       }
       // Transitions: state <= S_X goes to the next state instead.
       if (transition && n == 0 && e.kind == ExprKind::kRef) {
-        const auto s = std::find(states_.begin(), states_.end(), e.text);
-        if (s != states_.end()) {
-          const std::string next = states_[static_cast<std::size_t>(s - states_.begin() + 1) % states_.size()];
+        const auto s = std::find(s_.states.begin(), s_.states.end(), e.text);
+        if (s != s_.states.end()) {
+          const std::string next = s_.states[static_cast<std::size_t>(s - s_.states.begin() + 1) % s_.states.size()];
           add(i, c, n, vast::ref(next), MutationKind::kFsm, "next:" + e.text + "->" + next, "transition to " + e.text + " -> " + next);
         }
       }
@@ -139,7 +131,7 @@ class TopSites {
           "feedback tap " + std::to_string(k) + " -> " + std::to_string(k - 1) + " (one register dropped)");
     if (e.kind == ExprKind::kNumber && e.mark.role == "start")
       for (const int d : {-1, 1})
-        if (k + d >= 1 && k + d <= high_[e.mark.target])
+        if (k + d >= 1 && k + d <= TopScan::get(s_.high, e.mark.target))
           add(i, c, n, vast::number(k + d), MutationKind::kPipeline, "start:" + std::to_string(k) + "->" + std::to_string(k + d),
               "loop start delay " + std::to_string(k) + " -> " + std::to_string(k + d) + " cycles");
     if (e.kind == ExprKind::kLiteral && e.mark.role == "offset")
@@ -156,16 +148,16 @@ class TopSites {
     std::size_t dim = 0;
     const Expr* base = &e.args[0];
     while (base->kind == ExprKind::kIndex) base = &base->args[0], ++dim;
-    if (base->kind != ExprKind::kRef || !memory_.count(base->text) || dim >= memory_.at(base->text).size()) return;
+    if (base->kind != ExprKind::kRef || !s_.memory.count(base->text) || dim >= s_.memory.at(base->text).size()) return;
     const Expr& idx = e.args[1];
     Expr next;
     if (idx.kind == ExprKind::kNumber) {
       const auto k = static_cast<int>(idx.value);
-      next = vast::number(k + 1 < memory_.at(base->text)[dim] ? k + 1 : k - 1);
+      next = vast::number(k + 1 < s_.memory.at(base->text)[dim] ? k + 1 : k - 1);
     } else if (idx.kind == ExprKind::kRef && vars.count(idx.text)) {
       return;
     } else {
-      const int w = idx.kind == ExprKind::kSlice ? idx.width - idx.lo + 1 : idx.kind == ExprKind::kRef ? width_[idx.text] : 0;
+      const int w = idx.kind == ExprKind::kSlice ? idx.width - idx.lo + 1 : idx.kind == ExprKind::kRef ? TopScan::get(s_.width, idx.text) : 0;
       next = vast::binary(idx, "+", w > 0 ? vast::dec(w, 1) : vast::number(1));
     }
     Expr m = e;
@@ -177,11 +169,7 @@ class TopSites {
 
   TopEdits edits_;
   const vast::Module& m_;
-  std::map<std::string, int> width_, high_, readers_;
-  const std::map<std::string, std::vector<int>>& memory_;
-  const std::set<std::string>& valid_;
-  const std::set<std::string>& address_;
-  const std::vector<std::string>& states_;
+  const TopScan& s_;
 };
 
 }  // namespace

@@ -12,15 +12,6 @@ namespace mppi::rtl::mutation_detail {
 
 namespace {
 
-using vast::Expr;
-using vast::ExprKind;
-using vast::Item;
-using vast::ItemKind;
-using vast::RootContext;
-using vast::Slot;
-using vast::Stmt;
-using vast::StmtKind;
-
 bool is_handshake(const std::string& name) { return name == "ap_done" || name == "ap_idle" || name == "ap_ready"; }
 
 // Whether statement `inner` lies in the body (not the else) of `outer`, an if statement.
@@ -160,13 +151,13 @@ class ControlSites {
     if (c.slot != Slot::kRhs) return;
     const std::string reg = TopEdits::base_name(c.stmts.back()->lhs);
     const auto mark = scan_.mark.find(reg);
-    const int w = scan_.width.count(reg) ? scan_.width.at(reg) : 0;
+    const int w = TopScan::get(scan_.width, reg);
     if (w < 2) return;
     const std::string port = TopEdits::base_name(r);
     const bool from_input = (r.kind == ExprKind::kRef || r.kind == ExprKind::kSlice) && scan_.inputs.count(port);
     if (from_input) {
-      const int in_w = r.kind == ExprKind::kSlice ? r.width - r.lo + 1 : scan_.width.at(port);
-      const Expr narrow = r.kind == ExprKind::kSlice ? vast::slice(r.args[0], r.width - 1, r.lo) : vast::slice(r, in_w - 2, 0);
+      const Expr narrow = r.kind == ExprKind::kSlice ? vast::slice(r.args[0], r.width - 1, r.lo)
+                                                     : vast::slice(r, TopScan::get(scan_.width, port) - 2, 0);
       edits_.add(i, c, 0, narrow, MutationKind::kWidth, "input:" + reg + ":narrow",
                  reg + " one bit narrower (" + port + "'s top bit lost)");
       return;

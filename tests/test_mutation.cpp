@@ -300,6 +300,15 @@ TEST(Mutation, ProtocolKindsOnThePaperDesign) {
             "wire seed_le_n93 = seed_fmix32_1_xor_n90 < seed_const_n92;  // stage 11, le, u1.0");
 }
 
+// A weight sum of n terms is narrowed to one bit short of n x 1.0 also when n is not a power of
+// two: the odd design (K = 60, P = 4, one reader) sums 15 weights of at most 2^12, < 2^16.
+TEST(Mutation, WeightSumNarrowedBelowItsLargestValue) {
+  const std::vector<MutationSite> s = find_mutation_sites(load_generated_design(fs::path(MPPI_RTL_ACCEL_DIR) / "accel_odd"));
+  const MutationSite* m = find(s, "mppi_accel.v:width:accumulator:l0_S:narrow");
+  ASSERT_NE(m, nullptr);
+  EXPECT_NE(m->mutated.find("15'("), std::string::npos) << m->mutated;
+}
+
 TEST(Mutation, DeterministicPerSeed) {
   const VerilogDesign& d = paper_design();
   const std::vector<MutationSite> sites = find_mutation_sites(d);

@@ -91,7 +91,7 @@ NoiseCornerHits noise_corner_hits(uint32_t seed, uint32_t step, int K, int N) {
         h.u1_power = k;
         h.u1_power_i = 24 - std::countr_zero(u.m1);
       }
-      if (!h.octant && (u.m2 & ((1u << 22) - 1u)) == (1u << 21)) {
+      if (!h.octant && low == (1u << 21)) {
         h.octant = k;
         h.octant_q = static_cast<int>(u.m2 >> 22);
       }

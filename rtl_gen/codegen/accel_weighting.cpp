@@ -13,19 +13,14 @@ using namespace vast;
 
 namespace {
 
-int ceil_log2(int n) {
-  int b = 0;
-  while ((1 << b) < n) ++b;
-  return b;
-}
-
 // The mark for the mutant generator (mutation/): the width a width mutant narrows a weight sum of
-// n terms to, one bit short of n * 1.0 (each weight is at most 1.0, and the directed inputs
-// reach all n at 1.0). The weighted noise sums get no such mark: even a sum as wide as one term
-// (paper: s25.18, +-64) holds a reader's 64 weighted samples, the largest 8.2 (5.77 sigma_accel)
-// and their sum's standard deviation 11.3 with every weight 1.0 (a mutation run: it survived).
+// n terms to, one bit short of n * 1.0 (each weight is at most 1.0, raw 2^f, and the directed
+// inputs reach all n at 1.0). The weighted noise sums get no such mark: even a sum as wide as one
+// term (paper: s25.18, +-64) holds a reader's 64 weighted samples, the largest 8.2 (5.77
+// sigma_accel) and their sum's standard deviation 11.3 with every weight 1.0 (a mutation run: it
+// survived).
 Mark sum_mark(const Layout& l, const std::string& name, int n) {
-  return Mark{"accumulator", name, "unsigned", l.weight_w + ceil_log2(n) - 1};
+  return Mark{"accumulator", name, "", hls::accel::bits_for(static_cast<long long>(n) << l.kp->fmt.weight.f) - 1};
 }
 
 Expr each_bank(const Layout& l) { return lt(ref("b"), number(2 * l.N)); }

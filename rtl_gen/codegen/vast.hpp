@@ -26,7 +26,7 @@ struct Mark {
   std::string role;    // e.g. "node" (a datapath IR node's wire), "valid", "address", "constant"
   std::string target;  // the name the role is about (a wire, a memory, a constant's meaning)
   std::string op;      // a datapath node's IR op ("add", "resize", ...)
-  int stage = -1;      // a datapath node's pipeline stage
+  int stage = -1;      // a datapath node's pipeline stage; an "accumulator": the width a width mutant narrows it to
   bool empty() const { return role.empty(); }
 };
 
