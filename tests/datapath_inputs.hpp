@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "golden/noise.hpp"
 #include "hls/noise_datapath.hpp"
 #include "hls/rollout_datapath.hpp"
 #include "hls/update_datapath.hpp"
@@ -68,52 +69,20 @@ inline std::vector<hls::Format> input_formats(const rtl::Graph& g) {
   return f;
 }
 
-// ---- Inverses of the PRNG words' mixing (to aim the noise and seed datapaths at edge cases) --
-
-inline uint32_t undo_xor_shl(uint32_t y, int k) {
-  uint32_t x = y;
-  for (int i = 0; i < 32; i += k) x = y ^ (x << k);
-  return x;
-}
-inline uint32_t undo_xor_shr(uint32_t y, int k) {
-  uint32_t x = y;
-  for (int i = 0; i < 32; i += k) x = y ^ (x >> k);
-  return x;
-}
-inline uint32_t xorshift(uint32_t s) {
-  s ^= s << 13;
-  s ^= s >> 17;
-  return s ^ (s << 5);
-}
-inline uint32_t unxorshift(uint32_t s) { return undo_xor_shl(undo_xor_shr(undo_xor_shl(s, 5), 17), 13); }
-inline uint32_t inverse_odd(uint32_t c) {  // c^-1 mod 2^32 by Newton's iteration
-  uint32_t x = c;
-  for (int i = 0; i < 5; ++i) x *= 2u - c * x;
-  return x;
-}
-inline uint32_t unfmix32(uint32_t h) {
-  h ^= h >> 16;
-  h *= inverse_odd(0xC2B2AE35u);
-  h = undo_xor_shr(h, 13);
-  h *= inverse_odd(0x85EBCA6Bu);
-  return h ^ (h >> 16);
-}
-
 // ---- The four datapaths -----------------------------------------------------------------------
 
 inline Case noise_case(const std::string& label, const hls::KernelParams& kp) {
   Case c{"noise " + label, rtl::trace_noise(kp), {}, {}, 0};
-  EXPECT_EQ(xorshift(unxorshift(0x12345678u)), 0x12345678u);
   Gen gen;
   std::vector<uint32_t> states = {0u, 1u, 0xFFFFFFFFu, 0x80000000u, 0x7FFFFFFFu};
   // First word a: u1 = (a >> 8) + 1 at its ends; second word b: u2 = b >> 8 at the octant folds.
   for (uint32_t top : {0u, 1u, 2u, 0x7FFFFFu, 0x800000u, 0xFFFFFEu, 0xFFFFFFu}) {
-    for (uint32_t low : {0u, 0xFFu, 0x5Au}) states.push_back(unxorshift((top << 8) | low));
+    for (uint32_t low : {0u, 0xFFu, 0x5Au}) states.push_back(noise::xorshift32_inverse((top << 8) | low));
   }
   for (uint32_t k = 0; k <= 8; ++k) {
     for (int d : {-1, 0, 1}) {
       const uint32_t u2 = (k << 21) + static_cast<uint32_t>(d);
-      if (u2 <= 0xFFFFFFu) states.push_back(unxorshift(unxorshift((u2 << 8) | 0x33u)));
+      if (u2 <= 0xFFFFFFu) states.push_back(noise::xorshift32_inverse(noise::xorshift32_inverse((u2 << 8) | 0x33u)));
     }
   }
   c.edges = states.size();
@@ -214,7 +183,7 @@ inline Case seed_case(const std::string& label, const hls::KernelParams& kp) {
   // Seeds whose mixed word b is zero, where the datapath substitutes a constant.
   for (uint32_t i = 0; i < 64; ++i) {
     const uint32_t step = gen.word() % 1000, k = i * 37u;
-    const uint32_t seed = unfmix32(0x85EBCA6Bu * (k + 1u)) - 0x9E3779B9u * (step + 1u);
+    const uint32_t seed = noise::seed_for_zero_state(step, k);
     c.inputs.push_back({seed, step, k});
   }
   c.edges = c.inputs.size();
@@ -223,7 +192,7 @@ inline Case seed_case(const std::string& label, const hls::KernelParams& kp) {
   for (const Sample& in : c.inputs) {
     auto w = [](i128 v) { return hls::Fixed{static_cast<int64_t>(v), hls::kWord}; };
     const hls::Fixed s = hls::trajectory_state(w(in[0]), w(in[1]), w(in[2]));
-    zero_hits += s.raw == 0x6D2B79F5;
+    zero_hits += s.raw == noise::kZeroSeedReplacement;
     c.expected.push_back({s.raw});
   }
   EXPECT_GE(zero_hits, 64u) << "the b == 0 edge cases were not reached";

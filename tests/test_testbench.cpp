@@ -290,14 +290,14 @@ TEST(DirectedVectors, NoiseInversesReachTheChosenStates) {
   std::mt19937 rng(3);
   for (int i = 0; i < 1000; ++i) {
     const uint32_t x = rng();
-    ASSERT_EQ(tb::fmix32_inverse(noise::fmix32(x)), x);
+    ASSERT_EQ(noise::fmix32_inverse(noise::fmix32(x)), x);
     uint32_t s = x;
     noise::xorshift32(s);
-    ASSERT_EQ(tb::xorshift32_inverse(s), x);
+    ASSERT_EQ(noise::xorshift32_inverse(s), x);
     const uint32_t step = rng(), k = rng() % 512, state = x | 1u;
-    ASSERT_EQ(noise::trajectory_state(tb::seed_for_state(state, step, k), step, k), state);
+    ASSERT_EQ(noise::trajectory_state(noise::seed_for_state(state, step, k), step, k), state);
   }
-  const uint32_t seed = tb::seed_for_zero_state(77, 300);
+  const uint32_t seed = noise::seed_for_zero_state(77, 300);
   EXPECT_EQ(noise::trajectory_state(seed, 77, 300), noise::kZeroSeedReplacement);
   const tb::NoiseCornerHits h = tb::noise_corner_hits(seed, 77, 512, 16);
   ASSERT_TRUE(h.zero_state.has_value());

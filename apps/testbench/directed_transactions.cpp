@@ -10,6 +10,7 @@
 #include "apps/testbench/accel_transaction.hpp"
 #include "apps/testbench/golden_check.hpp"
 #include "apps/testbench/noise_corners.hpp"
+#include "golden/noise.hpp"
 #include "golden/mppi_solver.hpp"
 #include "golden/noise.hpp"
 
@@ -164,7 +165,7 @@ void zero_state_corners(NoiseCornerPlacer& c) {
   for (int i = 0; i < c.count(); ++i) {
     const int k = c.trajectory(i, 0);
     const uint32_t step = c.next_step();
-    const uint32_t seed = seed_for_zero_state(step, static_cast<uint32_t>(k));
+    const uint32_t seed = noise::seed_for_zero_state(step, static_cast<uint32_t>(k));
     if (noise::trajectory_state(seed, step, static_cast<uint32_t>(k)) != noise::kZeroSeedReplacement)
       throw std::runtime_error("directed: zero state not reached");
     c.add("zero-state replacement: " + c.where(k, -1), step, seed);

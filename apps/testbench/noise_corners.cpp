@@ -6,29 +6,8 @@
 
 namespace mppi::tb {
 
-namespace {
-
-constexpr uint32_t kStepMix = 0x9E3779B9u, kTrajMix = 0x85EBCA6Bu;
-
-// The inverse of an odd multiplier modulo 2^32 (Newton: each step doubles the correct bits).
-constexpr uint32_t mul_inverse(uint32_t c) {
-  uint32_t x = c;
-  for (int i = 0; i < 5; ++i) x *= 2u - c * x;
-  return x;
-}
-// x ^= x << k undone (k > 0), and x ^= x >> k.
-constexpr uint32_t unshift_left(uint32_t y, int k) {
-  uint32_t x = y;
-  for (int i = 0; i < 32 / k + 1; ++i) x = y ^ (x << k);
-  return x;
-}
-constexpr uint32_t unshift_right(uint32_t y, int k) {
-  uint32_t x = y;
-  for (int i = 0; i < 32 / k + 1; ++i) x = y ^ (x >> k);
-  return x;
-}
-
-}  // namespace
+using noise::kStepMix;
+using noise::kTrajMix;
 
 std::string to_string(NoiseCorner c) {
   switch (c) {
@@ -42,34 +21,10 @@ std::string to_string(NoiseCorner c) {
   return "?";
 }
 
-uint32_t fmix32_inverse(uint32_t h) {
-  h = unshift_right(h, 16);
-  h *= mul_inverse(0xC2B2AE35u);
-  h = unshift_right(h, 13);
-  h *= mul_inverse(0x85EBCA6Bu);
-  return unshift_right(h, 16);
-}
-
-uint32_t xorshift32_inverse(uint32_t s) {
-  s = unshift_left(s, 5);
-  s = unshift_right(s, 17);
-  return unshift_left(s, 13);
-}
-
-uint32_t seed_for_state(uint32_t state0, uint32_t step, uint32_t k) {
-  const uint32_t a = fmix32_inverse(state0) ^ (kTrajMix * (k + 1u));
-  return fmix32_inverse(a) - kStepMix * (step + 1u);
-}
-
-uint32_t seed_for_zero_state(uint32_t step, uint32_t k) {
-  // fmix32(0) = 0: the second mixing gives 0 exactly when a = kTrajMix (k + 1).
-  return fmix32_inverse(kTrajMix * (k + 1u)) - kStepMix * (step + 1u);
-}
-
 uint32_t seed_for_draw(uint32_t word, int draw, uint32_t step, uint32_t k) {
   uint32_t s = word;
-  for (int i = 0; i <= draw; ++i) s = xorshift32_inverse(s);
-  return seed_for_state(s, step, k);
+  for (int i = 0; i <= draw; ++i) s = noise::xorshift32_inverse(s);
+  return noise::seed_for_state(s, step, k);
 }
 
 NoiseCornerHits noise_corner_hits(uint32_t seed, uint32_t step, int K, int N) {

@@ -20,14 +20,7 @@ namespace mppi::tb {
 enum class NoiseCorner { kZeroState, kU1One, kRadiusMax, kQuadrant, kU1PowerOfTwo, kOctant };
 std::string to_string(NoiseCorner c);
 
-uint32_t fmix32_inverse(uint32_t h);
-uint32_t xorshift32_inverse(uint32_t s);
-
-// The seed under which trajectory k at noise step s starts from state0 (state0 != 0), or, with
-// zero_state, the seed whose second mixing gives 0 (so the replacement 0x6D2B79F5 is used).
-uint32_t seed_for_state(uint32_t state0, uint32_t step, uint32_t k);
-uint32_t seed_for_zero_state(uint32_t step, uint32_t k);
-
+// (The inverses of the mixing steps are in golden/noise.hpp.)
 // The seed that makes trajectory k at noise step s draw `word` as its draw number `draw`
 // (0-based: horizon step t draws 2t (a, giving m1) and 2t + 1 (b, giving m2)).
 uint32_t seed_for_draw(uint32_t word, int draw, uint32_t step, uint32_t k);
