@@ -9,7 +9,8 @@
 #
 # Other knobs: MUTATION_SEED (1), MUTATION_RTL (build/rtl/accel_paper), MUTATION_PARALLEL
 # (mutants in flight, 2), MUTATION_KINDS (the seeded choice from these kinds only, space-separated:
-# e.g. "timing handshake reset signedness width corner"), MUTATION_BUILD_JOBS (make jobs per plugin build, 1), MUTATION_SUBSET
+# e.g. "timing handshake reset signedness width corner"), MUTATION_SELECT (exactly these site
+# signatures of `mppi mutate --list`, space-separated, instead of a seeded choice), MUTATION_BUILD_JOBS (make jobs per plugin build, 1), MUTATION_SUBSET
 # ("--tests 3 --transactions 5"), MUTATION_TIMEOUT (s per regression run, 600), MUTATION_RANDOM
 # (constrained-random tests of 20 transactions for the recorded set's survivors, 10), MUTATION_RESUME=1
 # (keep the mutants and results of the last run; redo the triage and the summary). A kill marked
@@ -367,9 +368,15 @@ main() {
   # MUTATION_RESUME=1: the mutants and their results are kept; only the survivors' triage and
   # the summary are redone (after an edit of mutation/equivalent.tsv, say).
   if [ "$resume" != 1 ]; then
-    local kinds=()
-    for k in ${MUTATION_KINDS:-}; do kinds+=(--kinds "$k"); done
-    "$mppi" mutate --rtl "$rtl" --out "$out/mutants" --count "$count" --seed "$seed" "${kinds[@]}" | tee "$out/mutate.txt"
+    local choice=()
+    for k in ${MUTATION_KINDS:-}; do choice+=(--kinds "$k"); done
+    if [ -n "${MUTATION_SELECT:-}" ]; then
+      local sigs=()
+      read -ra sigs <<<"$MUTATION_SELECT"  # no pathname expansion: a trailing * is mppi mutate's prefix match
+      choice=(--select "${sigs[@]}")
+      count=${#sigs[@]}
+    fi
+    "$mppi" mutate --rtl "$rtl" --out "$out/mutants" --count "$count" --seed "$seed" "${choice[@]}" | tee "$out/mutate.txt"
     echo "mutation: $(( $(wc -l <"$manifest") - 1 )) mutants, $parallel at a time (make -j$build_jobs each); subset: $subset"
     for id in $(tail -n +2 "$manifest" | cut -f1); do
       while [ "$(jobs -rp | wc -l)" -ge "$parallel" ]; do wait -n || true; done

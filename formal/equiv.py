@@ -17,6 +17,9 @@ from `mppi mutate --select`'s manifest). Methods:
   (2) That collapsed original and mutant give equal outputs for every input that satisfies the
   entry's assumptions (formal/assumptions.tsv): a combinational miter, yosys sat. Many mutants
   that only rename an operand (the tail's :early/:dropped) go through one miter with a selector.
+- noise.v's -2 ln U1 compares (formal/u1_sweep.py): "exhaustive", every value of U1 through the
+  original and the mutants, after a structural check that the mutation reaches the outputs only
+  through -2 ln U1.
 - mppi_accel.v: two copies of the top level, the datapath modules cut to stubs (valid pipeline
   kept, data outputs free but shared by the copies), equal outputs asserted; bounded model check
   from reset (ABC bmc3) to the design's latency + 2 or the time limit: bounded to depth D.
@@ -455,13 +458,14 @@ def main():
     print('equiv: %d mutants of %d entries (%s), changed lines in %.0f s' % (
         len(plan), len(entries), os.path.basename(design.dir), time.time() - t0), flush=True)
 
-    results = prove_datapaths(design, plan, rows, a.out, a.timeout)
+    results = prove_by_sweep(design, plan, a)
+    results.update(prove_datapaths(design, [p for p in plan if p[1] not in results], rows, a.out, a.timeout))
     prove_top_level(design, plan, rows, results, a)
     summary = write_reports(design, entries, plan, matched_count, results, a.out)
     for g, t, _, _ in summary:
         print('equiv: %-55s %s' % (g, t))
     bad = [s for s in summary if s[1].startswith('refuted') or s[1].startswith('stale')]
-    return 1 if bad else 0
+    return 1 if bad or getattr(a, 'sweep_table_stale', False) else 0
 
 
 def make_plan(sites, entries, assumptions, only):
@@ -516,6 +520,32 @@ def prove_datapaths(design, plan, rows, out, timeout):
             len(grp), ', '.join('%d %s' % (n, r) for r, n in sorted(
                 collections.Counter(x[0] for x in res.values()).items())), time.time() - t1), flush=True)
     return results
+
+
+def prove_by_sweep(design, plan, a):
+    """noise.v's mutants of -2 ln U1 and R (u1_sweep.SITES), which the collapsed miter does not
+    decide within its limit: all together by formal/u1_sweep.py (exhaustive over U1)."""
+    import u1_sweep  # noqa: E402 (it imports this module)
+    sigs = sorted({sig for _, sig, _, _ in plan if u1_sweep.in_sites(sig)})
+    if not sigs:
+        return {}
+    # Every site of the method in one run (it costs the same), so the directed table is checked too.
+    every = sorted(s['signature'] for s in list_sites(a.mppi, a.rtl) if u1_sweep.in_sites(s['signature']))
+    t0 = time.time()
+    build = os.path.dirname(os.path.dirname(os.path.abspath(a.mppi)))  # BUILD/apps/mppi
+    work = os.path.join(a.out, 'u1_sweep')
+    try:
+        found = u1_sweep.sweep(a.mppi, a.rtl, design.datapaths['noise'], every, work, build, a.timeout)
+    except RuntimeError as e:
+        return {sig: dict(result='unproven (u1_sweep: %s)' % e, method='exhaustive', depth='', seconds=0, note='')
+                for sig in sigs}
+    if u1_sweep.report(found, work, time.time() - t0) != 0:
+        a.sweep_table_stale = True
+    secs = (time.time() - t0) / len(every)
+    def result(r):
+        return 'refuted' if r['out_states'] else 'proven' if r['verdict'].startswith('proven') else r['verdict']
+    return {r['signature']: dict(result=result(r), method='exhaustive', depth='all', seconds=secs, note=r['verdict'])
+            for r in found if r['signature'] in sigs}
 
 
 def prove_top_level(design, plan, rows, results, a):

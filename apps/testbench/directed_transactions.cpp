@@ -10,7 +10,6 @@
 #include "apps/testbench/accel_transaction.hpp"
 #include "apps/testbench/golden_check.hpp"
 #include "apps/testbench/noise_corners.hpp"
-#include "golden/noise.hpp"
 #include "golden/mppi_solver.hpp"
 #include "golden/noise.hpp"
 
@@ -214,6 +213,18 @@ void power_and_octant_corners(NoiseCornerPlacer& c) {
   }
 }
 
+// U1 on each boundary of an iteration of -2 ln U1 that decides its value (noise_corners.hpp).
+void ln_boundary_corners(NoiseCornerPlacer& c) {
+  int i = 0;
+  for (const LnBoundary& b : ln_iteration_boundaries()) {
+    const int t = (i * 7 + 2) % c.N();
+    c.add_draw("U1 on the boundary of iteration " + std::to_string(b.iteration) + " of -2 ln U1 (m1 = " +
+                   std::to_string(b.m1) + ")",
+               c.trajectory(i, 3), t, 2 * t, b.word);
+    ++i;
+  }
+}
+
 DirectedTest noise_test(Maker& m) {
   DirectedTest test = new_test(m.p(), "directed_noise");
   NoiseCornerPlacer c(m, test);
@@ -221,6 +232,7 @@ DirectedTest noise_test(Maker& m) {
   u1_end_corners(c);
   quadrant_corners(c);
   power_and_octant_corners(c);
+  ln_boundary_corners(c);
   return test;
 }
 

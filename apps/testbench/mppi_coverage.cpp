@@ -66,7 +66,7 @@ MppiCoverage::MppiCoverage(const hls::KernelParams& kp, int G) : kp_(kp), G_(G) 
   // Noise corners (noise_corners.hpp): the lane and the slot of the first trajectory at each.
   const std::vector<uvm::Bin> slot_bins = {uvm::Bin::value("first", 0), uvm::Bin::range("interior", 1, std::max(1, G - 2)),
                                            uvm::Bin::value("last", std::max(1, G - 1))};
-  for (const char* corner : {"zero_state", "u1_one", "radius_max", "quadrant", "u1_power", "octant"}) {
+  for (const char* corner : {"zero_state", "u1_one", "radius_max", "quadrant", "u1_power", "octant", "ln_boundary"}) {
     c.coverpoint(std::string("noise_") + corner + "_lane", uvm::uniform_bins("lane", 0, kp.P - 1, static_cast<unsigned>(kp.P)));
     if (G > 2) c.coverpoint(std::string("noise_") + corner + "_slot", slot_bins);
   }
@@ -78,6 +78,12 @@ MppiCoverage::MppiCoverage(const hls::KernelParams& kp, int G) : kp_(kp), G_(G) 
   c.coverpoint("noise_u1_power",
                {uvm::Bin::value("at_2^-1", 1), uvm::Bin::value("at_2^-2", 2), uvm::Bin::value("at_2^-4", 4),
                 uvm::Bin::value("at_2^-8", 8), uvm::Bin::value("at_2^-16", 16), uvm::Bin::range("between_2^-9_2^-15", 9, 15)});
+  // U1 on each boundary of an iteration of -2 ln U1 that decides its value: a bin per iteration.
+  std::vector<uvm::Bin> ln_bins;
+  for (const LnBoundary& b : ln_iteration_boundaries())
+    if (ln_bins.empty() || ln_bins.back().lo != b.iteration)
+      ln_bins.push_back(uvm::Bin::value("iteration_" + std::to_string(b.iteration), b.iteration));
+  c.coverpoint("noise_ln_boundary", ln_bins);
   c.coverpoint("noise_octant_boundary", {uvm::Bin::value("on_1o", 0), uvm::Bin::value("on_3o", 1),
                                           uvm::Bin::value("on_5o", 2), uvm::Bin::value("on_7o", 3)});
   // Cost classes: J_min negative (the control term), ordinary, saturated (every cost at the
@@ -120,12 +126,13 @@ std::vector<std::int64_t> MppiCoverage::values(const AccelTransaction& rtl, cons
   v.push_back(csim.k_min % kp_.P);
   // Noise corners: -1 (in no bin) when none.
   const NoiseCornerHits h = noise_corner_hits(rtl.in.seed, rtl.in.step, kp_.K, kp_.N);
-  for (const std::optional<int>& k : {h.zero_state, h.u1_one, h.radius_max, h.quadrant, h.u1_power, h.octant}) {
+  for (const std::optional<int>& k : {h.zero_state, h.u1_one, h.radius_max, h.quadrant, h.u1_power, h.octant, h.ln_boundary}) {
     v.push_back(k ? *k % kp_.P : -1);
     if (G_ > 2) v.push_back(k ? (*k / kp_.P) % G_ : -1);
   }
   v.push_back(h.quadrant ? h.quadrant_q : -1);
   v.push_back(h.u1_power ? h.u1_power_i : -1);
+  v.push_back(h.ln_boundary ? h.ln_boundary_i : -1);
   v.push_back(h.octant ? h.octant_q : -1);
   v.push_back(rtl.j_min);
   v.push_back(prev_j_min ? (rtl.j_min > *prev_j_min) - (rtl.j_min < *prev_j_min) : 99);

@@ -17,6 +17,7 @@ std::string to_string(NoiseCorner c) {
     case NoiseCorner::kQuadrant: return "quadrant";
     case NoiseCorner::kU1PowerOfTwo: return "u1_power";
     case NoiseCorner::kOctant: return "octant";
+    case NoiseCorner::kLnBoundary: return "ln_boundary";
   }
   return "?";
 }
@@ -25,6 +26,23 @@ uint32_t seed_for_draw(uint32_t word, int draw, uint32_t step, uint32_t k) {
   uint32_t s = word;
   for (int i = 0; i <= draw; ++i) s = noise::xorshift32_inverse(s);
   return noise::seed_for_state(s, step, k);
+}
+
+std::span<const LnBoundary> ln_iteration_boundaries() {
+  static constexpr LnBoundary kBoundaries[] = {
+      {14035841u, 4, 0xD62B8011u},
+      {5232740u, 9, 0x4FD86312u},
+      {16744512u, 9, 0xFF803F00u},  // the noise sample shows it
+      {7690889u, 10, 0x755A8814u},
+      {12595333u, 10, 0xC0308415u},
+      {14689641u, 11, 0xE0256800u},  // the noise sample shows it
+      {5518027u, 12, 0x5432CA17u},
+      {8598942u, 12, 0x83359D18u},
+      {12439953u, 12, 0xBDD19019u},
+      {13862691u, 12, 0xD387221Au},
+      {16602548u, 12, 0xFD55B320u},  // the noise sample shows it
+  };
+  return kBoundaries;
 }
 
 NoiseCornerHits noise_corner_hits(uint32_t seed, uint32_t step, int K, int N) {
@@ -50,6 +68,12 @@ NoiseCornerHits noise_corner_hits(uint32_t seed, uint32_t step, int K, int N) {
         h.octant = k;
         h.octant_q = static_cast<int>(u.m2 >> 22);
       }
+      if (!h.ln_boundary)
+        for (const LnBoundary& b : ln_iteration_boundaries())
+          if (u.m1 == b.m1) {
+            h.ln_boundary = k;
+            h.ln_boundary_i = b.iteration;
+          }
     }
   }
   return h;

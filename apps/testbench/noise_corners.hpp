@@ -13,12 +13,26 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 
 namespace mppi::tb {
 
-enum class NoiseCorner { kZeroState, kU1One, kRadiusMax, kQuadrant, kU1PowerOfTwo, kOctant };
+enum class NoiseCorner { kZeroState, kU1One, kRadiusMax, kQuadrant, kU1PowerOfTwo, kOctant, kLnBoundary };
 std::string to_string(NoiseCorner c);
+
+// U1 where an iteration of -2 ln U1 (x <- x (1 + 2^-i) while the product stays <= 1) meets its
+// boundary exactly, the product 1.0, and where that boundary decides -2 ln U1: all of them in the
+// paper profile's formats, found by formal/u1_sweep.py's sweep of every U1 (so in other formats
+// these are ordinary draws). `word` is a first draw a with that m1 whose noise sample also depends
+// on the boundary when one does (the value of U2 decides whether the difference survives the
+// rounding of R sin and R cos).
+struct LnBoundary {
+  uint32_t m1;
+  int iteration;  // i
+  uint32_t word;
+};
+std::span<const LnBoundary> ln_iteration_boundaries();
 
 // (The inverses of the mixing steps are in golden/noise.hpp.)
 // The seed that makes trajectory k at noise step s draw `word` as its draw number `draw`
@@ -34,6 +48,8 @@ struct NoiseCornerHits {
   int u1_power_i = -1;          // i: U1 = 2^-i
   std::optional<int> octant;    // trajectory k with m2 = (2q + 1) 2^21
   int octant_q = -1;            // q
+  std::optional<int> ln_boundary;  // trajectory k with m1 one of ln_iteration_boundaries()
+  int ln_boundary_i = -1;          // its iteration i
 };
 NoiseCornerHits noise_corner_hits(uint32_t seed, uint32_t step, int K, int N);
 
