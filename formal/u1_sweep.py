@@ -9,8 +9,9 @@ iteration compare with its boundary moved) and the saturations of sqrt_digit
 that function's output, its probe (-2 ln U1 or R = sqrt(-2 ln U1)), and both are functions of m1
 alone (U1 = m1 / 2^24, m1 in [1, 2^24]). So two checks decide it:
 
-1. Structure (yosys): with the probe's driver cut to a free input, the mutated wire's fan-out
-   reaches no output; uncut, it does (the check is not vacuous).
+1. Structure (yosys): a mutant changes one wire's driver, so that wire's fan-out is the
+   original's; with the probe's driver cut to a free input, that fan-out reaches no output;
+   uncut, it does (the check is not vacuous).
 2. Simulation (Verilator, formal/u1_sweep.cpp): all 2^24 m1 values through the original and every
    mutant at once; the original's probes are checked against hls::neg2_ln and hls::sqrt_digit for
    each. Every m1 where a mutant's probe differs is then run with all 256 low bytes of the first
@@ -118,25 +119,30 @@ def top_text(mod, probes, mutant_probes):
 
 
 def structure_check(mod, rows, mutant_probes, work, timeout):
-    """yosys: with its probe cut, every mutated wire's fan-out reaches no output; uncut, it does.
-    Returns None, or the failure."""
+    """yosys: a mutant changes one line, the declaration of one wire (its driver), so the wire's
+    fan-out is the original's. With the mutant's probe cut to a free input, that fan-out must
+    reach no output; uncut, it must (the check is not vacuous). On the original module, cut once
+    per probe. Returns None, or the failure."""
+    wires = []
+    for row in rows:
+        m = WIRE_RE.match(row['mutated'])
+        if not m or not WIRE_RE.match(row['original']) or WIRE_RE.match(row['original']).group(1) != m.group(1):
+            return '%s: the changed line is not one wire\'s declaration' % row['signature']
+        wires.append(m.group(1))
     script = []
-    for k, (row, probe) in enumerate(zip(rows, mutant_probes)):
-        lines = equiv.mutant_lines(mod, row)
-        for tag, cut in (('cut', probe), ('uncut', None)):
-            path = os.path.join(work, 'm%d_%s.v' % (k, tag))
-            open(path, 'w').write(probed_text(mod, lines, 'm%d_%s' % (k, tag), cut=cut))
-            script.append('read_verilog -sv %s' % path)
-    # Each wire exists before opt_clean, which merges the frontend's aliases (so %co follows the
-    # net) and removes logic that drives nothing: a mutated wire gone from the cut module is dead.
-    script.append('proc')
-    wires = [WIRE_RE.match(row['mutated']).group(1) for row in rows]
-    for k, wire in enumerate(wires):
-        script += ['select -assert-count 1 m%d_%s/w:%s' % (k, tag, wire) for tag in ('cut', 'uncut')]
-    script.append('opt_clean')
-    for k, wire in enumerate(wires):
-        script.append('select -assert-none m%d_cut/w:%s %%co* m%d_cut/o:* %%i' % (k, wire, k))
-        script.append('select -assert-any m%d_uncut/w:%s %%co* m%d_uncut/o:* %%i' % (k, wire, k))
+    probes = {p.function: p for p in mutant_probes}
+    for name, cut in [('uncut', None)] + [('cut_' + f, p) for f, p in sorted(probes.items())]:
+        path = os.path.join(work, 'noise_%s.v' % name)
+        open(path, 'w').write(probed_text(mod, mod.lines, 'noise_' + name, cut=cut))
+        script.append('read_verilog -sv %s' % path)
+    # opt_clean merges the frontend's aliases and removes logic that drives nothing; %a adds a
+    # wire's aliases so %co follows the net whichever name it kept.
+    script += ['proc'] + ['select -assert-count 1 noise_uncut/w:%s' % w for w in sorted(set(wires))] + ['opt_clean']
+    for wire, probe in zip(wires, mutant_probes):
+        if wire != probe.wire:  # a mutant of the probe's own driver changes the module only through it
+            script.append('select -assert-none noise_cut_%s/w:%s %%a %%co* noise_cut_%s/o:* %%i' % (
+                probe.function, wire, probe.function))
+        script.append('select -assert-any noise_uncut/w:%s %%a %%co* noise_uncut/o:* %%i' % wire)
     path = os.path.join(work, 'structure.ys')
     open(path, 'w').write('\n'.join(script) + '\n')
     run = fv.run_yosys(path, os.path.join(work, 'structure.log'), timeout)

@@ -190,8 +190,14 @@ if(MPPI_FORMAL_YOSYS AND MPPI_FORMAL_PYTHON3)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/formal/quick_property.sh $<TARGET_FILE:mppi> ${MPPI_RTL_ACCEL_DIR}/accel_ci
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/formal_quick)
   set_tests_properties(Formal.VldWithDone PROPERTIES TIMEOUT 300)
+  # formal/u1_sweep.py's structure check (it can fail) and its check of the directed table; the
+  # sweep of every U1 itself is nightly.
+  add_test(NAME Formal.U1SweepChecks
+           COMMAND ${MPPI_FORMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/formal/u1_sweep_checks.py $<TARGET_FILE:mppi>
+                   ${MPPI_RTL_ACCEL_DIR}/accel_ci ${CMAKE_CURRENT_BINARY_DIR}/formal_u1_sweep)
+  set_tests_properties(Formal.U1SweepChecks PROPERTIES TIMEOUT 300)
 else()
-  message(STATUS "yosys or python3 not found: Formal.VldWithDone is not registered")
+  message(STATUS "yosys or python3 not found: Formal.VldWithDone and Formal.U1SweepChecks are not registered")
 endif()
 # Switching activity and energy per control step (issue 10 item 6): the SAIF library on a
 # hand-written VCD (test_saif), the energy estimate's arithmetic (ci/energy.py) on a hand-made
