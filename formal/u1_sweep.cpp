@@ -12,9 +12,11 @@
 //
 // Writes one line per mutant: index, m1 values with a differing probe, states with differing
 // outputs, the first such state (or -), the first 64 m1 values with a differing probe, and per m1
-// with differing outputs the first word a (= xorshift32(state)) that shows it.
+// with differing outputs m1:MASK, the 256-bit mask (hex, bit `low`) of the low bytes of the first
+// word a = xorshift32(state) that show it.
 // Exit 0 done, 1 the original disagrees with hls.
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -35,7 +37,9 @@ struct MutantResult {
   uint64_t probe_m1 = 0, out_states = 0;
   int64_t first_state = -1;
   std::vector<uint32_t> probe_m1_values;  // the first kChecked
-  std::vector<uint32_t> killing_words;     // per m1 with differing outputs, its first word a
+  std::vector<uint32_t> killing_m1;                    // m1 values with differing outputs
+  std::vector<std::array<uint64_t, 4>> killing_lows;   // per such m1: bit `low` set when the
+                                                        // first word (m1 - 1) 2^8 + low shows it
 };
 
 class Sweep {
@@ -129,11 +133,14 @@ int main() {
       all, [](int64_t, uint64_t) {}, [](int64_t, uint64_t) {}, [](int64_t, int) {},
       [&](int64_t i, uint64_t diff) {
         const uint32_t m1 = differing[static_cast<std::size_t>(i / 256)], low = static_cast<uint32_t>(i % 256);
-        const uint32_t word = ((m1 - 1u) << 8) | low;
         for (int k = 0; k < MUTANTS; ++k)
           if ((diff >> k) & 1u) {
             if (r[k].first_state < 0) r[k].first_state = all[static_cast<std::size_t>(i)];
-            if (r[k].killing_words.empty() || (r[k].killing_words.back() >> 8) != (word >> 8)) r[k].killing_words.push_back(word);
+            if (r[k].killing_m1.empty() || r[k].killing_m1.back() != m1) {
+              r[k].killing_m1.push_back(m1);
+              r[k].killing_lows.push_back({});
+            }
+            r[k].killing_lows.back()[low / 64] |= uint64_t{1} << (low % 64);
             ++r[k].out_states;
           }
       });
@@ -147,7 +154,12 @@ int main() {
     std::printf("\t");
     for (std::size_t j = 0; j < r[k].probe_m1_values.size(); ++j) std::printf("%s%u", j ? "," : "", r[k].probe_m1_values[j]);
     std::printf("\t");
-    for (std::size_t j = 0; j < r[k].killing_words.size(); ++j) std::printf("%s0x%08x", j ? "," : "", r[k].killing_words[j]);
+    for (std::size_t j = 0; j < r[k].killing_m1.size(); ++j) {
+      const auto& m = r[k].killing_lows[j];
+      std::printf("%s%u:%016llx%016llx%016llx%016llx", j ? "," : "", r[k].killing_m1[j], static_cast<unsigned long long>(m[3]),
+                  static_cast<unsigned long long>(m[2]), static_cast<unsigned long long>(m[1]),
+                  static_cast<unsigned long long>(m[0]));
+    }
     std::printf("\n");
   }
   return 0;

@@ -21,8 +21,9 @@ Verdict per mutant: `proven (exhaustive)` when no state gives different outputs 
 for every m1, or different only where no output shows it), else `refuted` with the first state
 whose outputs differ. Over every site (the default --only), the directed corners' table
 ln_iteration_boundaries() (apps/testbench/noise_corners.cpp) must list exactly the m1 values where
-some compare mutant's -2 ln U1 differs, each with a word that shows an output difference where
-one exists: the directed vectors then kill every refuted compare mutant.
+some compare mutant's -2 ln U1 differs, each with the mask of the first words' low bytes whose
+outputs differ: the directed generator places those in the best trajectory, where an output shows
+them, and the directed vectors kill every refuted compare mutant.
 Writes OUT/results.tsv and OUT/table.md; exit 1 when a check fails or the table is stale (a
 refuted mutant alone is a result, not a failure: equiv.py fails when a listed equivalent is
 refuted), 2 on a usage error.
@@ -245,7 +246,8 @@ def sweep(mppi, rtl, mod, sigs, work, build_dir, timeout):
                  killing_words=f[5])
         checked = len([x for x in r['first_m1'].split(',') if x])
         if r['out_states']:
-            r['verdict'] = 'refuted: state %s (first word a: %s)' % (r['first_state'], r['killing_words'].split(',')[0])
+            m1, mask = sorted(killing_masks(r).items())[0]
+            r['verdict'] = 'refuted: state %s (first word a: 0x%08X)' % (r['first_state'], first_word(m1, mask))
         elif r['probe_m1'] > checked:
             r['verdict'] = ('unproven (%s differs for %d m1 values; the first %d show no output difference in any state)'
                             % (QUANTITY[function_of(r['signature'])], r['probe_m1'], checked))
@@ -259,39 +261,56 @@ def sweep(mppi, rtl, mod, sigs, work, build_dir, timeout):
 
 
 TABLE = os.path.join(ROOT, 'apps', 'testbench', 'noise_corners.cpp')
-TABLE_RE = re.compile(r'^\s*\{(\d+)u,\s*(\d+),\s*0x([0-9A-Fa-f]+)u\},')
+TABLE_RE = re.compile(r'^\s*\{(\d+)u,\s*(\d+),\s*\{' + r',\s*'.join([r'0x([0-9A-Fa-f]+)u'] * 4) + r'\}\},')
+
+
+def killing_masks(r):
+    """{m1: mask} of a sweep result: bit `low` set when the first word (m1 - 1) 2^8 + low shows
+    an output difference."""
+    return {int(m1): int(mask, 16) for m1, mask in (w.split(':') for w in r['killing_words'].split(',') if w)}
+
+
+def first_word(m1, mask):
+    return ((m1 - 1) << 8) | ((mask & -mask).bit_length() - 1)
 
 
 def table_problems(results):
-    """Over the -2 ln U1 compares (the corner sites): the directed corners' table (ln_iteration_boundaries() in TABLE) must list exactly the m1
-    values where some mutant's -2 ln U1 differs, and for an m1 where an output differs a word
-    that shows it (the sweep's first). Returns the differences, one line each."""
+    """Over the -2 ln U1 compares (the corner sites): the directed corners' table
+    (ln_iteration_boundaries() in TABLE) must list exactly the m1 values where some mutant's
+    -2 ln U1 differs, each with its iteration and the mask of the first words' low bytes that
+    show an output difference (zero when none does). Returns the differences, one line each."""
     results = [r for r in results if ':corner:' in r['signature']]
-    want = {}  # m1 -> (killing word or None)
     le = sorted((r for r in results if '_le_n' in r['signature']),
                 key=lambda r: int(re.search(r'_le_n(\d+)', r['signature']).group(1)))
     iteration = {r['signature']: i + 1 for i, r in enumerate(le)}
+    want = {}  # m1 -> [iteration or None, mask]
     for r in results:
-        words = {(int(w, 16) >> 8) + 1: int(w, 16) for w in r['killing_words'].split(',') if w}
+        masks = killing_masks(r)
         for m1 in (int(x) for x in r['first_m1'].split(',') if x):
-            want.setdefault(m1, (iteration.get(r['signature']), words.get(m1)))
+            w = want.setdefault(m1, [iteration.get(r['signature']), 0])
+            w[1] |= masks.get(m1, 0)
     have = {}
     for n, line in enumerate(open(TABLE), 1):
         m = TABLE_RE.match(line)
         if m:
-            have[int(m.group(1))] = (int(m.group(2)), int(m.group(3), 16), n)
+            mask = sum(int(m.group(3 + i), 16) << (64 * i) for i in range(4))
+            have[int(m.group(1))] = (int(m.group(2)), mask, n)
     rel = os.path.relpath(TABLE, ROOT)
-    problems = ['%s: m1 = %d (iteration %s) is missing from ln_iteration_boundaries()' % (rel, m1, it)
-                for m1, (it, _) in sorted(want.items()) if m1 not in have]
-    for m1, (it, word, n) in sorted(have.items()):
+    problems = ['%s: m1 = %d (iteration %s, mask %s) is missing from ln_iteration_boundaries()' % (
+        rel, m1, it, table_mask(mask)) for m1, (it, mask) in sorted(want.items()) if m1 not in have]
+    for m1, (it, mask, n) in sorted(have.items()):
         if m1 not in want:
             problems.append('%s:%d: m1 = %d: no mutant\'s -2 ln U1 differs there' % (rel, n, m1))
         elif want[m1][0] is not None and want[m1][0] != it:
             problems.append('%s:%d: m1 = %d is iteration %d, not %d' % (rel, n, m1, want[m1][0], it))
-        elif want[m1][1] is not None and word != want[m1][1]:
-            problems.append('%s:%d: m1 = %d: word 0x%08X; the sweep shows an output difference with 0x%08X' % (
-                rel, n, m1, word, want[m1][1]))
+        elif mask != want[m1][1]:
+            problems.append('%s:%d: m1 = %d: the sweep\'s mask is %s' % (rel, n, m1, table_mask(want[m1][1])))
     return problems
+
+
+def table_mask(mask):
+    """A mask as the table writes it: {0x...u, 0x...u, 0x...u, 0x...u}, low bytes 0-63 first."""
+    return '{%s}' % ', '.join('0x%Xu' % ((mask >> (64 * i)) & ((1 << 64) - 1)) for i in range(4))
 
 
 def report(results, work, seconds, check_table=True):

@@ -46,18 +46,15 @@ struct KernelResult {
   T j_min, weight_sum, health;
   int k_min = 0;        // the first trajectory with cost j_min
   int exp_clamped = 0;  // trajectories whose weight exponent hit exp_clamp
+  std::vector<T> acc;   // the weighted noise sums
 };
 
-// The kernel, once, over the number type T and the PRNG word type W.
-template <class T, class W>
-KernelResult<T> run(const KernelParams& kp, const KernelInput& in) {
+// Step operands: shared by every trajectory (a register file in the RTL).
+template <class T>
+std::vector<StepOperands<T>> step_operands(const KernelParams& kp, const KernelInput& in) {
   const KernelFormats& f = kp.fmt;
-  const int K = kp.K, N = kp.N, P = kp.P;
-  const std::size_t KN = static_cast<std::size_t>(K) * static_cast<std::size_t>(N);
-
-  // Step operands: shared by every trajectory (a register file in the RTL).
-  std::vector<StepOperands<T>> ops(static_cast<std::size_t>(N));
-  for (int t = 0; t < N; ++t) {
+  std::vector<StepOperands<T>> ops(static_cast<std::size_t>(kp.N));
+  for (int t = 0; t < kp.N; ++t) {
     auto& op = ops[static_cast<std::size_t>(t)];
     op.u = {input<T>(in.u[2 * t], f.control), input<T>(in.u[2 * t + 1], f.control)};
     op.ref = {input<T>(in.xref[4 * t], f.pos), input<T>(in.xref[4 * t + 1], f.pos),
@@ -65,30 +62,47 @@ KernelResult<T> run(const KernelParams& kp, const KernelInput& in) {
     const std::array<double, 4> q = step_weights(kp, t);
     op.q = {num<T>(q[0], f.cost), num<T>(q[1], f.cost), num<T>(q[2], f.cost), num<T>(q[3], f.cost)};
   }
-  const LaneState<T> start{input<T>(in.x0[0], f.pos), input<T>(in.x0[1], f.pos), input<T>(in.x0[2], f.yaw),
-                           input<T>(in.x0[3], f.vel), num<T>(0.0, f.cost)};
+  return ops;
+}
+
+// Stages 1-3 for trajectory k: its noise into w_steer/w_accel[k N + t], its state after each
+// step into `path` when given; returns its cost.
+template <class T, class W>
+T rollout_trajectory(const KernelParams& kp, const KernelInput& in, const std::vector<StepOperands<T>>& ops, int k,
+                     T* w_steer, T* w_accel, std::vector<LaneState<T>>* path) {
+  const KernelFormats& f = kp.fmt;
+  W state = trajectory_state(word<W>(in.seed), word<W>(in.step), word<W>(static_cast<uint32_t>(k)));
+  LaneState<T> s{input<T>(in.x0[0], f.pos), input<T>(in.x0[1], f.pos), input<T>(in.x0[2], f.yaw),
+                 input<T>(in.x0[3], f.vel), num<T>(0.0, f.cost)};
+  for (int t = 0; t < kp.N; ++t) {
+    const std::size_t i = static_cast<std::size_t>(k) * static_cast<std::size_t>(kp.N) + static_cast<std::size_t>(t);
+    noise_pair(state, kp, w_steer[i], w_accel[i]);
+    rollout_step(kp, ops[static_cast<std::size_t>(t)], w_steer[i], w_accel[i], s);
+    if (path) path->push_back(s);
+  }
+  return s.cost;
+}
+
+// The kernel, once, over the number type T and the PRNG word type W.
+template <class T, class W>
+KernelResult<T> run(const KernelParams& kp, const KernelInput& in) {
+  const KernelFormats& f = kp.fmt;
+  const int K = kp.K, N = kp.N, P = kp.P;
+  const std::size_t KN = static_cast<std::size_t>(K) * static_cast<std::size_t>(N);
+  const std::vector<StepOperands<T>> ops = step_operands<T>(kp, in);
 
   // Stages 1-3, trajectory by trajectory; the noise is kept for stage 4. Trajectory k belongs to
   // lane k mod P, which only shapes stage 4's reduction; trajectories are independent, so the host
   // runs them on its threads (each counting its own saturations).
   std::vector<T> cost(static_cast<std::size_t>(K)), w_steer(KN), w_accel(KN);
-  const W seed = word<W>(in.seed), step = word<W>(in.step);
   SaturationCounters* const parent = saturation_counters();
 #pragma omp parallel
   {
     SaturationCounters local;
     if (parent) set_saturation_counters(&local);
 #pragma omp for schedule(static)
-    for (int k = 0; k < K; ++k) {
-      W state = trajectory_state(seed, step, word<W>(static_cast<uint32_t>(k)));
-      LaneState<T> s = start;
-      for (int t = 0; t < N; ++t) {
-        const std::size_t i = static_cast<std::size_t>(k) * N + t;
-        noise_pair(state, kp, w_steer[i], w_accel[i]);
-        rollout_step(kp, ops[static_cast<std::size_t>(t)], w_steer[i], w_accel[i], s);
-      }
-      cost[static_cast<std::size_t>(k)] = s.cost;
-    }
+    for (int k = 0; k < K; ++k)
+      cost[static_cast<std::size_t>(k)] = rollout_trajectory<T, W>(kp, in, ops, k, w_steer.data(), w_accel.data(), nullptr);
     if (parent) {
       set_saturation_counters(parent);
 #pragma omp critical(mppi_kernel_saturation)
@@ -145,6 +159,7 @@ KernelResult<T> run(const KernelParams& kp, const KernelInput& in) {
   r.j_min = j_min;
   r.k_min = k_min;
   r.exp_clamped = exp_clamped;
+  r.acc = acc;
   r.weight_sum = weight_sum;
   r.health = health(kp, weight_sum);
   return r;
@@ -241,6 +256,19 @@ KernelInput quantise_input(const KernelParams& kp, const std::array<double, 4>& 
   return in;
 }
 
+std::vector<std::array<double, 4>> trajectory_path_fixed(const KernelParams& kp, const KernelInput& in, int k) {
+  kp.validate();
+  if (k < 0 || k >= kp.K) throw std::invalid_argument("trajectory_path_fixed: k out of range");
+  const std::size_t n = static_cast<std::size_t>(k + 1) * static_cast<std::size_t>(kp.N);
+  std::vector<Fixed> w_steer(n), w_accel(n);
+  std::vector<LaneState<Fixed>> path;
+  rollout_trajectory<Fixed, Fixed>(kp, in, step_operands<Fixed>(kp, in), k, w_steer.data(), w_accel.data(), &path);
+  auto value = [](const Fixed& v) { return std::ldexp(static_cast<double>(v.raw), -v.fmt.f); };
+  std::vector<std::array<double, 4>> r;
+  for (const LaneState<Fixed>& s : path) r.push_back({value(s.x), value(s.y), value(s.yaw) * kTwoPiD, value(s.v)});
+  return r;
+}
+
 KernelOutput run_kernel_fixed(const KernelParams& kp, const KernelInput& in) {
   kp.validate();
   KernelOutput out;
@@ -257,6 +285,7 @@ KernelOutput run_kernel_fixed(const KernelParams& kp, const KernelInput& in) {
   out.u0 = {raw_of(r.u0[0]), raw_of(r.u0[1])};
   out.j_min = raw_of(r.j_min);
   out.k_min = r.k_min;
+  for (const Fixed& v : r.acc) out.acc.push_back(raw_of(v));
   out.exp_clamped = r.exp_clamped;
   out.weight_sum = raw_of(r.weight_sum);
   out.health = raw_of(r.health);

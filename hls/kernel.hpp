@@ -40,6 +40,7 @@ struct KernelOutput {
   int k_min = 0;        // the first trajectory with the smallest cost (its lane: k_min mod P)
   int exp_clamped = 0;  // trajectories whose (J - Jmin) / lambda reached exp_clamp (approximately:
                         // compared as J - Jmin >= exp_clamp * lambda in the cost format)
+  std::vector<int64_t> acc;  // 2N, update format: the weighted noise sums updated_sequence() reads
 
   // Physical values of the above.
   std::vector<double> u_next_value(const KernelParams& kp) const;
@@ -51,6 +52,10 @@ struct KernelOutput {
 
 // The bit-accurate C simulation.
 KernelOutput run_kernel_fixed(const KernelParams& kp, const KernelInput& in);
+
+// Trajectory k's states after each horizon step as the C simulation rolls it out, in physical
+// units (x, y, yaw in radians, v): a reference made of them is tracked exactly by trajectory k.
+std::vector<std::array<double, 4>> trajectory_path_fixed(const KernelParams& kp, const KernelInput& in, int k);
 
 // The same algorithm in double (inputs taken at their quantised values); outputs in physical
 // units, in the same layout.

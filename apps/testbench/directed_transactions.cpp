@@ -10,8 +10,11 @@
 #include "apps/testbench/accel_transaction.hpp"
 #include "apps/testbench/golden_check.hpp"
 #include "apps/testbench/noise_corners.hpp"
+#include "golden/dynamics.hpp"
 #include "golden/mppi_solver.hpp"
 #include "golden/noise.hpp"
+#include "hls/kernel.hpp"
+#include "hls/update_datapath.hpp"
 
 namespace mppi::tb {
 
@@ -39,6 +42,32 @@ StepInput cruise(const Params& p, double v, double lateral = 0.2, double heading
   in.seed = 12345;
   in.step = 1;
   return in;
+}
+
+// Whether every one-LSB change (up or down) of the noise sample of the best trajectory at step t,
+// steer or accel, changes the updated sequence: with that trajectory's weight 1.0 each moves
+// acc_t by one noise LSB, and the tail (hls::updated_sequence, on the kernel's sums and S) is
+// rerun with it.
+bool update_shows_noise_lsb(const hls::KernelParams& kp, const hls::KernelInput& in, const hls::KernelOutput& out, int t) {
+  const hls::KernelFormats& f = kp.fmt;
+  std::vector<hls::Fixed> acc, u;
+  for (int64_t a : out.acc) acc.push_back({a, f.update});
+  for (int64_t v : in.u) u.push_back({v, f.control});
+  const hls::Fixed S{out.weight_sum, f.weight_sum};
+  auto raws = [](const std::vector<hls::Fixed>& v) {
+    std::vector<int64_t> r;
+    for (const hls::Fixed& x : v) r.push_back(x.raw);
+    return r;
+  };
+  const std::vector<int64_t> base = raws(hls::updated_sequence(kp, acc, S, u));
+  const int64_t lsb = int64_t{1} << (f.update.f - f.noise.f);
+  for (int c = 0; c < 2; ++c)
+    for (int64_t d : {-lsb, lsb}) {
+      std::vector<hls::Fixed> changed = acc;
+      changed[static_cast<std::size_t>(2 * t + c)].raw += d;
+      if (raws(hls::updated_sequence(kp, changed, S, u)) == base) return false;
+    }
+  return true;
 }
 
 // One transaction as the C simulation and golden see it.
@@ -144,6 +173,37 @@ class NoiseCornerPlacer {
     }, [](const Run&) { return true; });
     ++index_;
   }
+  // Trajectory k's draw 2t made the first word (m1 - 1) 2^8 + low, low one of `lows`, and the
+  // reference that trajectory's own path in the C simulation at 30 m/s (the speed format ends at
+  // 32): it tracks exactly, so it is the best (weight 1.0) and the others' costs lie far above it
+  // (S small). Taken when a one-LSB change of its noise sample at step t changes the updated
+  // sequence whichever way it goes (update_shows_noise_lsb): then a design that changes that
+  // sample changes an output.
+  void add_best_draw(const std::string& what, int k, uint32_t m1, const std::array<uint64_t, 4>& lows) {
+    std::vector<double> knobs;
+    for (int low = 0; low < 256; ++low)
+      if ((lows[static_cast<std::size_t>(low / 64)] >> (low % 64)) & 1u)
+        for (int t = 0; t < N_; ++t) knobs.push_back(low * N_ + t);
+    const uint32_t step = next_step();
+    int t = 0;
+    hls::KernelInput kin;
+    m_.reach(test_, what + ": " + where(k, -1) + ", the best trajectory", knobs, [&](double knob) {
+      const int low = static_cast<int>(knob) / N_;
+      t = static_cast<int>(knob) % N_;
+      StepInput in = cruise(m_.p(), 30.0, 0.0, 0.0, 0.3);
+      in.step = step;
+      in.seed = seed_for_draw(((m1 - 1u) << 8) | static_cast<uint32_t>(low), 2 * t, step, static_cast<uint32_t>(k));
+      const auto path = hls::trajectory_path_fixed(m_.kp(), kernel_input(m_.kp(), in), k);
+      for (int i = 0; i < N_; ++i) {
+        const std::array<double, 4>& x = path[static_cast<std::size_t>(i)];
+        in.xref.row(i) << x[0], x[1], wrap_pi(x[2]), x[3];
+      }
+      kin = kernel_input(m_.kp(), in);
+      return in;
+    }, [&](const Run& r) { return r.csim.k_min == k && update_shows_noise_lsb(m_.kp(), kin, r.csim, t); });
+    test_.reaches.back() += ", horizon step " + std::to_string(t);
+    ++index_;
+  }
   // Trajectory k's draw `draw` (2t: a, giving m1; 2t + 1: b, giving m2) made `word`, checked.
   void add_draw(const std::string& what, int k, int t, int draw, uint32_t word) {
     const uint32_t step = next_step();
@@ -213,14 +273,18 @@ void power_and_octant_corners(NoiseCornerPlacer& c) {
   }
 }
 
-// U1 on each boundary of an iteration of -2 ln U1 that decides its value (noise_corners.hpp).
+// U1 on each boundary of an iteration of -2 ln U1 that decides its value (noise_corners.hpp);
+// where that shows in a noise sample, in the best trajectory, so that it shows in an output.
 void ln_boundary_corners(NoiseCornerPlacer& c) {
   int i = 0;
   for (const LnBoundary& b : ln_iteration_boundaries()) {
+    const std::string what =
+        "U1 on the boundary of iteration " + std::to_string(b.iteration) + " of -2 ln U1 (m1 = " + std::to_string(b.m1) + ")";
     const int t = (i * 7 + 2) % c.N();
-    c.add_draw("U1 on the boundary of iteration " + std::to_string(b.iteration) + " of -2 ln U1 (m1 = " +
-                   std::to_string(b.m1) + ")",
-               c.trajectory(i, 3), t, 2 * t, b.word);
+    if (b.shows == std::array<uint64_t, 4>{})
+      c.add_draw(what, c.trajectory(i, 3), t, 2 * t, ((b.m1 - 1u) << 8) | static_cast<uint32_t>(0x11 + i));
+    else
+      c.add_best_draw(what + ", its noise sample changed by the boundary", c.trajectory(i, 3), b.m1, b.shows);
     ++i;
   }
 }

@@ -30,17 +30,17 @@ uint32_t seed_for_draw(uint32_t word, int draw, uint32_t step, uint32_t k) {
 
 std::span<const LnBoundary> ln_iteration_boundaries() {
   static constexpr LnBoundary kBoundaries[] = {
-      {14035841u, 4, 0xD62B8011u},
-      {5232740u, 9, 0x4FD86312u},
-      {16744512u, 9, 0xFF803F00u},  // the noise sample shows it
-      {7690889u, 10, 0x755A8814u},
-      {12595333u, 10, 0xC0308415u},
-      {14689641u, 11, 0xE0256800u},  // the noise sample shows it
-      {5518027u, 12, 0x5432CA17u},
-      {8598942u, 12, 0x83359D18u},
-      {12439953u, 12, 0xBDD19019u},
-      {13862691u, 12, 0xD387221Au},
-      {16602548u, 12, 0xFD55B320u},  // the noise sample shows it
+      {14035841u, 4, {0x0u, 0x0u, 0x0u, 0x0u}},
+      {5232740u, 9, {0x0u, 0x0u, 0x0u, 0x0u}},
+      {16744512u, 9, {0xFFFFFFFFFFFFFFFFu, 0xFFFFFFFFFFFFFFFFu, 0xFFFFFFFFFFFFFFFFu, 0xFFFFFFFFFFFFFFFFu}},
+      {7690889u, 10, {0x0u, 0x0u, 0x0u, 0x0u}},
+      {12595333u, 10, {0x0u, 0x0u, 0x0u, 0x0u}},
+      {14689641u, 11, {0xFFFFFFFF000CFFFFu, 0xFFFFFFFFFFFFFFFFu, 0xFFFFFFFF0000F0FFu, 0x8F000000FFFFFFFFu}},
+      {5518027u, 12, {0x0u, 0x0u, 0x0u, 0x0u}},
+      {8598942u, 12, {0x0u, 0x0u, 0x0u, 0x0u}},
+      {12439953u, 12, {0x0u, 0x0u, 0x0u, 0x0u}},
+      {13862691u, 12, {0x0u, 0x0u, 0x0u, 0x0u}},
+      {16602548u, 12, {0xFFFF00000000u, 0x30000000u, 0xFFFFFFFFFFFFFFFFu, 0xFFFFFF7Fu}},
   };
   return kBoundaries;
 }

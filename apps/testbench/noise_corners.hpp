@@ -11,6 +11,7 @@
 // (m2 = (2q + 1) 2^21: the folded angle at 1/8 turn, where sin and cos swap).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -24,13 +25,13 @@ std::string to_string(NoiseCorner c);
 // U1 where an iteration of -2 ln U1 (x <- x (1 + 2^-i) while the product stays <= 1) meets its
 // boundary exactly, the product 1.0, and where that boundary decides -2 ln U1: all of them in the
 // paper profile's formats, found by formal/u1_sweep.py's sweep of every U1 (so in other formats
-// these are ordinary draws). `word` is a first draw a with that m1 whose noise sample also depends
-// on the boundary when one does (the value of U2 decides whether the difference survives the
-// rounding of R sin and R cos).
+// these are ordinary draws). `shows`: bit `low` set when the first word (m1 - 1) 2^8 + low gives a
+// noise sample that depends on the boundary too (the value of U2 decides whether the difference
+// survives the rounding of R sin and R cos); u1_sweep.py checks this table against its sweep.
 struct LnBoundary {
   uint32_t m1;
-  int iteration;  // i
-  uint32_t word;
+  int iteration;                 // i
+  std::array<uint64_t, 4> shows;  // low bytes 0-63 in [0], ...
 };
 std::span<const LnBoundary> ln_iteration_boundaries();
 

@@ -4,13 +4,12 @@
 1. its structure check passes for a compare of -2 ln U1 and a saturation of R, and fails for a
    CORDIC compare cut at -2 ln U1 (that wire reaches the outputs another way): it can fail;
 2. its check of the directed table accepts the sweep results the committed table describes, and
-   names a missing value of U1, one no mutant differs at, and a word that shows nothing.
+   names a missing value of U1, one no mutant differs at, and a wrong mask of showing words.
 
     tests/formal/u1_sweep_checks.py MPPI RTL_DIR WORK
 """
 import fnmatch
 import os
-import re
 import shutil
 import sys
 
@@ -47,35 +46,35 @@ def structure(mppi, rtl, work):
 
 
 def table():
-    entries = [(int(m.group(1)), int(m.group(2)), int(m.group(3), 16)) for m in
-               (u1_sweep.TABLE_RE.match(l) for l in open(u1_sweep.TABLE)) if m]
+    entries = []
+    for line in open(u1_sweep.TABLE):
+        m = u1_sweep.TABLE_RE.match(line)
+        if m:
+            entries.append((int(m.group(1)), int(m.group(2)), sum(int(m.group(3 + i), 16) << (64 * i) for i in range(4))))
     if not entries:
         fail('no entries in %s' % u1_sweep.TABLE)
-    shows = {m1 for m1, _, w in entries if re.search(r'0x%08Xu\},\s*//' % w, open(u1_sweep.TABLE).read(), re.I)}
-    iterations = sorted({i for _, i, _ in entries})
+    shown = sum(1 for _, _, mask in entries if mask)
 
-    def results(drop=None, word_of=None):
+    def results(drop=None, mask_of=lambda mask: mask):
         r = []
-        for it in range(1, max(iterations) + 1):
-            mine = [(m1, w) for m1, i, w in entries if i == it and m1 != drop]
-            words = [word_of(m1, w) if word_of else w for m1, w in mine if m1 in shows]
-            r.append(dict(signature='noise.v:corner:noise_neg2_ln_le_n%d:boundary' % (100 + it), first_m1=','.join(
-                str(m1) for m1, _ in mine), killing_words=','.join('0x%08x' % w for w in words)))
+        for it in range(1, max(i for _, i, _ in entries) + 1):
+            mine = [(m1, mask) for m1, i, mask in entries if i == it and m1 != drop]
+            r.append(dict(signature='noise.v:corner:noise_neg2_ln_le_n%d:boundary' % (100 + it),
+                          first_m1=','.join(str(m1) for m1, _ in mine),
+                          killing_words=','.join('%d:%064x' % (m1, mask_of(mask)) for m1, mask in mine if mask)))
         return r
 
     if u1_sweep.table_problems(results()):
         fail('the table check rejects the results it describes: %s' % u1_sweep.table_problems(results()))
-    m1 = entries[0][0]
-    if len(u1_sweep.table_problems(results(drop=m1))) != 1:
+    if len(u1_sweep.table_problems(results(drop=entries[0][0]))) != 1:
         fail('a value of U1 no mutant differs at was not named once')
     extra = results()
     extra[0]['first_m1'] += ',12345'
     if len(u1_sweep.table_problems(extra)) != 1:
         fail('a missing value of U1 was not named once')
-    shifted = results(word_of=lambda m1, w: w ^ 1)
-    if len(u1_sweep.table_problems(shifted)) != len(shows):
-        fail('a word that shows nothing was not named for every such row')
-    print('u1_sweep_checks: table check: %d entries accepted; a missing, an extra and a wrong word named' % len(entries))
+    if len(u1_sweep.table_problems(results(mask_of=lambda mask: mask ^ 1))) != shown:
+        fail('a wrong mask was not named for every row with one')
+    print('u1_sweep_checks: table check: %d entries accepted; a missing, an extra and a wrong mask named' % len(entries))
 
 
 def main():
