@@ -94,6 +94,13 @@ triage() {
     printf '%s\t%s [random only]\t%s\t%s\n' "$result" "$(printf '%s' "$check" | tr '\t' ' ' | cut -c1-300)" \
       "$(cut -f3 "$out/runs/$id/result")" "$(cut -f4 "$out/runs/$id/result")" >"$out/runs/$id/result"
   done
+  # Survivors that mutation/equivalent.tsv lists with a proof ("proven") need no module test
+  # or trace to explain them (the random tests above still catch a stale entry).
+  local proven unexplained=()
+  proven=" $(proven_equivalents) "
+  for id in "${left[@]}"; do [[ $proven == *" $id "* ]] || unexplained+=("$id"); done
+  left=("${unexplained[@]}")
+  [ ${#left[@]} -gt 0 ] || return 0
   for id in "${left[@]}"; do module_check "$id" >"$out/runs/$id/module"; done
   trace original || return 0
   for id in "${left[@]}"; do
@@ -102,6 +109,23 @@ triage() {
     rm -f "$out/runs/$id.vcd"
   done
   rm -f "$out/runs/original.vcd"
+}
+
+# The ids of the manifest's mutants that mutation/equivalent.tsv lists with a proof that starts
+# "proven" (an entry is a signature or a glob).
+proven_equivalents() {
+  python3 - "$manifest" "$equivalent_file" <<'EOF'
+import csv, fnmatch, os, sys
+entries = []
+if os.path.exists(sys.argv[2]):
+    for line in open(sys.argv[2]):
+        f = line.rstrip('\n').split('\t')
+        if line.strip() and not line.startswith('#') and len(f) > 2 and f[2].startswith('proven'):
+            entries.append(f[0])
+for m in csv.DictReader(open(sys.argv[1]), delimiter='\t', quoting=csv.QUOTE_NONE):
+    if any(fnmatch.fnmatchcase(m['signature'], e) for e in entries):
+        print(m['id'])
+EOF
 }
 
 plugin() {  # plugin DIR NAME: plugins/NAME.so built from DIR unless it exists
