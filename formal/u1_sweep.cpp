@@ -52,6 +52,7 @@ class Sweep {
   void run(const std::vector<uint32_t>& states, LnFn ln, RFn r, ProbeFn probe, OutFn out) {
     static constexpr int kStages[MUTANTS] = {MUTANT_STAGES};
     const int64_t n = static_cast<int64_t>(states.size());
+    if (n == 0) return;
     for (int64_t t = 0; t < n + LATENCY; ++t) {
       model_->state = states[static_cast<std::size_t>(t < n ? t : 0)];
       model_->clk = 0;
