@@ -91,11 +91,17 @@ class Maker {
     r.golden_ok = !check_(r.expected, r.expected).has_value();
     return r;
   }
-  // The first candidate (knob by knob) whose run satisfies `want` and golden's tolerance.
+  // The first candidate (knob by knob) whose run satisfies `want` and golden's tolerance; with
+  // `screen`, only candidates whose C simulation alone passes it are run in full (golden too).
   void reach(DirectedTest& test, const std::string& what, const std::vector<double>& knobs,
-             const std::function<StepInput(double)>& make, const std::function<bool(const Run&)>& want) {
+             const std::function<StepInput(double)>& make, const std::function<bool(const Run&)>& want,
+             const std::function<bool(const hls::KernelInput&, const hls::KernelOutput&)>& screen = nullptr) {
     for (double knob : knobs) {
       const StepInput in = make(knob);
+      if (screen) {
+        const hls::KernelInput kin = kernel_input(kp_, in);
+        if (!screen(kin, hls::run_kernel_fixed(kp_, kin))) continue;
+      }
       const Run r = run(in);
       if (want(r) && r.golden_ok) {
         test.file.transactions.push_back({in, *r.expected.golden});
@@ -186,7 +192,9 @@ class NoiseCornerPlacer {
         for (int t = 0; t < N_; ++t) knobs.push_back(low * N_ + t);
     const uint32_t step = next_step();
     int t = 0;
-    hls::KernelInput kin;
+    auto best_and_shows = [&](const hls::KernelInput& kin, const hls::KernelOutput& out) {
+      return out.k_min == k && update_shows_noise_lsb(m_.kp(), kin, out, t);
+    };
     m_.reach(test_, what + ": " + where(k, -1) + ", the best trajectory", knobs, [&](double knob) {
       const int low = static_cast<int>(knob) / N_;
       t = static_cast<int>(knob) % N_;
@@ -198,9 +206,8 @@ class NoiseCornerPlacer {
         const std::array<double, 4>& x = path[static_cast<std::size_t>(i)];
         in.xref.row(i) << x[0], x[1], wrap_pi(x[2]), x[3];
       }
-      kin = kernel_input(m_.kp(), in);
       return in;
-    }, [&](const Run& r) { return r.csim.k_min == k && update_shows_noise_lsb(m_.kp(), kin, r.csim, t); });
+    }, [&](const Run&) { return true; }, best_and_shows);
     test_.reaches.back() += ", horizon step " + std::to_string(t);
     ++index_;
   }
