@@ -11,7 +11,9 @@
 #include "apps/csim/csim_controller.hpp"
 #include "golden/mppi_solver.hpp"
 #include "golden/noise.hpp"
+#include "hls/kernel.hpp"
 #include "hls/noise_datapath.hpp"
+#include "hls/update_datapath.hpp"
 #include "vectors/transaction_file.hpp"
 
 using namespace mppi;
@@ -124,6 +126,39 @@ TEST(Kernel, IndependentOfTheLaneCount) {
       EXPECT_EQ(out.health, ref.health);
     }
   }
+}
+
+// The observations the directed generator relies on: the tail rerun on KernelOutput::acc and S
+// gives the kernel's own update, and a reference made of trajectory k's path (its C-simulation
+// states) makes k the best trajectory at speed.
+TEST(Kernel, SumsAndPathsItExposesAreItsOwn) {
+  const auto files = recorded();
+  const hls::KernelParams kp = kernel_params(profile("paper"), 4);
+  const Transaction& t = files[0].transactions[3];
+  hls::KernelInput in = kernel_input(kp, t.in);
+  const hls::KernelOutput out = hls::run_kernel_fixed(kp, in);
+  std::vector<hls::Fixed> acc, u;
+  for (int64_t a : out.acc) acc.push_back({a, kp.fmt.update});
+  for (int64_t v : in.u) u.push_back({v, kp.fmt.control});
+  const std::vector<hls::Fixed> u_new = hls::updated_sequence(kp, acc, hls::Fixed{out.weight_sum, kp.fmt.weight_sum}, u);
+  ASSERT_EQ(u_new.size(), out.u_next.size());
+  EXPECT_EQ(u_new[0].raw, out.u0[0]);
+  EXPECT_EQ(u_new[1].raw, out.u0[1]);
+  for (std::size_t i = 0; i < u_new.size(); ++i)
+    EXPECT_EQ(u_new[static_cast<std::size_t>(hls::shifted_index(static_cast<int>(i), kp.N))].raw, out.u_next[i]) << i;
+
+  // At speed (30 m/s), where the noise spreads the trajectories metres apart; at low speed the
+  // control cost term can still favour another trajectory.
+  StepInput si = t.in;
+  si.x0[3] = 30.0;
+  in = kernel_input(kp, si);
+  for (int k : {7, 300}) {
+    const auto path = hls::trajectory_path_fixed(kp, in, k);
+    ASSERT_EQ(path.size(), static_cast<std::size_t>(kp.N));
+    for (int i = 0; i < kp.N; ++i) si.xref.row(i) << path[i][0], path[i][1], path[i][2], path[i][3];
+    EXPECT_EQ(hls::run_kernel_fixed(kp, kernel_input(kp, si)).k_min, k);
+  }
+  EXPECT_THROW(hls::trajectory_path_fixed(kp, in, kp.K), std::invalid_argument);
 }
 
 TEST(Kernel, RejectsConfigurationsItCannotRun) {
