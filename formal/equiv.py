@@ -529,8 +529,9 @@ def prove_by_sweep(design, plan, a):
     sigs = sorted({sig for _, sig, _, _ in plan if u1_sweep.in_sites(sig)})
     if not sigs:
         return {}
-    # Every site of the method in one run (it costs the same), so the directed table is checked too.
-    every = sorted(s['signature'] for s in list_sites(a.mppi, a.rtl) if u1_sweep.in_sites(s['signature']))
+    # Without --only, every site of the method in one run, so the directed table is checked too.
+    every = sorted(s['signature'] for s in list_sites(a.mppi, a.rtl) if u1_sweep.in_sites(s['signature'])) \
+        if a.only == '*' else sigs
     t0 = time.time()
     build = os.path.dirname(os.path.dirname(os.path.abspath(a.mppi)))  # BUILD/apps/mppi
     work = os.path.join(a.out, 'u1_sweep')
@@ -539,7 +540,7 @@ def prove_by_sweep(design, plan, a):
     except RuntimeError as e:
         return {sig: dict(result='unproven (u1_sweep: %s)' % e, method='exhaustive', depth='', seconds=0, note='')
                 for sig in sigs}
-    if u1_sweep.report(found, work, time.time() - t0) != 0:
+    if u1_sweep.report(found, work, time.time() - t0, check_table=a.only == '*') != 0:
         a.sweep_table_stale = True
     secs = (time.time() - t0) / len(every)
     def result(r):
