@@ -97,7 +97,7 @@ triage() {
   # Survivors that mutation/equivalent.tsv lists with a proof ("proven") need no module test
   # or trace to explain them (the random tests above still catch a stale entry).
   local proven unexplained=()
-  proven=" $(proven_equivalents) "
+  proven=" $(proven_equivalents | tr '\n' ' ') "
   for id in "${left[@]}"; do [[ $proven == *" $id "* ]] || unexplained+=("$id"); done
   left=("${unexplained[@]}")
   [ ${#left[@]} -gt 0 ] || return 0
