@@ -10,7 +10,6 @@
 #include "apps/testbench/accel_transaction.hpp"
 #include "apps/testbench/golden_check.hpp"
 #include "apps/testbench/noise_corners.hpp"
-#include "golden/dynamics.hpp"
 #include "golden/mppi_solver.hpp"
 #include "golden/noise.hpp"
 #include "hls/kernel.hpp"
@@ -204,7 +203,7 @@ class NoiseCornerPlacer {
       const auto path = hls::trajectory_path_fixed(m_.kp(), kernel_input(m_.kp(), in), k);
       for (int i = 0; i < N_; ++i) {
         const std::array<double, 4>& x = path[static_cast<std::size_t>(i)];
-        in.xref.row(i) << x[0], x[1], wrap_pi(x[2]), x[3];
+        in.xref.row(i) << x[0], x[1], x[2], x[3];  // the yaw format keeps it in [-pi, pi)
       }
       return in;
     }, [&](const Run&) { return true; }, best_and_shows);
