@@ -50,6 +50,7 @@ TopScan::TopScan(const vast::Module& m) {
     }
   }
   for (const Item& it : m.items) {
+    if (is_check(it)) continue;  // a check reading a wire does not make it part of the design
     std::set<std::string> read;
     vast::for_each_root(it, [&](const Expr& r, const vast::RootContext&) {
       vast::for_each_node(r, [&](const Expr& e, std::size_t) {

@@ -31,6 +31,8 @@ bool ends_with(std::string_view s, std::string_view p);
 // (a flip far below the precision used is an equivalent mutant by construction; those tell
 // nothing).
 std::vector<int> flip_window(const vast::Expr& literal);
+// The generator's simulation checks (rtl_gen accel_checks.cpp): observers, not design; no sites.
+inline bool is_check(const vast::Item& it) { return it.mark.role == "check"; }
 
 // Collects the sites of one file.
 class Sites {

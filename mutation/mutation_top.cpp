@@ -26,7 +26,7 @@ class TopSites {
   void all() {
     for (std::size_t i = 0; i < m_.items.size(); ++i) {
       const Item& it = m_.items[i];
-      if (it.kind == ItemKind::kLocalparam) continue;
+      if (it.kind == ItemKind::kLocalparam || is_check(it)) continue;
       if (it.kind == ItemKind::kDecl && TopScan::get(s_.readers, it.decls.at(0).name) == 0) continue;  // waveform-only wires
       vast::for_each_root(it, [&](const Expr& root, const RootContext& c) { this->root(i, root, c); });
     }

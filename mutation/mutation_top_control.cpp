@@ -31,14 +31,17 @@ bool in_then(const Stmt& outer, const Stmt* inner) {
 class ControlSites {
  public:
   ControlSites(Sites& sites, const TopScan& scan) : edits_(sites), m_(*sites.file().tree), scan_(scan) {
-    for (const Item& it : m_.items)
+    for (const Item& it : m_.items) {
+      if (is_check(it)) continue;
       vast::for_each_root(it, [&](const Expr& r, const RootContext& c) {
         if (is_clear(r, c) && !in_reset(c)) cleared_outside_reset_.insert(TopEdits::base_name(c.stmts.back()->lhs));
       });
+    }
   }
 
   void all() {
-    for (std::size_t i = 0; i < m_.items.size(); ++i)
+    for (std::size_t i = 0; i < m_.items.size(); ++i) {
+      if (is_check(m_.items[i])) continue;
       vast::for_each_root(m_.items[i], [&](const Expr& root, const RootContext& c) {
         outputs(i, root, c);
         start(i, root, c);
@@ -46,6 +49,7 @@ class ControlSites {
         signedness(i, root, c);
         width(i, root, c);
       });
+    }
   }
 
  private:

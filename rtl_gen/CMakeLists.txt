@@ -40,6 +40,7 @@ add_library(mppi_rtl_gen
   codegen/accel_minimum.cpp
   codegen/accel_weighting.cpp
   codegen/accel_tail.cpp
+  codegen/accel_checks.cpp
   codegen/accel_fsm.cpp
   codegen/accelerator.cpp
 )

@@ -22,6 +22,7 @@
 #include "common/atomic_file.hpp"
 #include "uvm_lite/ap_ctrl_hs.hpp"
 #include "uvm_lite/ap_ctrl_hs_check.hpp"
+#include "uvm_lite/assertion_check.hpp"
 #include "uvm_lite/ap_vld_check.hpp"
 #include "uvm_lite/ap_memory.hpp"
 #include "uvm_lite/cosim_report.hpp"
@@ -649,6 +650,33 @@ TEST(UvmLiteApVldCheck, ExactlyOnceInTheDoneCycle) {
   s.write({5, 31});
   check.check();
   EXPECT_NE(rs.messages().back().text.find("s_ap_vld high in cycle 31 after the last ap_done"), std::string::npos);
+}
+
+// The design's own assertions: nothing while none failed; the first failure once, with the
+// transaction in progress, or none while idle.
+TEST(UvmLiteAssertionCheck, ReportsTheFirstFailureOnceWithItsTransaction) {
+  std::string failure;
+  uvm::TxnTiming t;
+  t.id = 7;
+  const uvm::TxnTiming* in_progress = &t;
+  uvm::ReportServer rs(nullptr);
+  uvm::AssertionCheck check("design_assertions", rs, [&] { return failure; }, [&] { return in_progress; });
+  check.sample(0);
+  EXPECT_EQ(rs.count(uvm::Severity::error), 0u);
+  failure = "top.v:12";
+  check.sample(1);
+  check.sample(2);
+  ASSERT_EQ(rs.count(uvm::Severity::error), 1u);
+  EXPECT_EQ(rs.messages()[0].text, "the design's assertion at top.v:12 failed in cycle 1 (transaction 7 in progress)");
+  EXPECT_EQ(rs.messages()[0].txn, std::optional<std::uint64_t>(7));
+
+  uvm::ReportServer idle(nullptr);
+  in_progress = nullptr;
+  uvm::AssertionCheck while_idle("design_assertions", idle, [&] { return failure; }, [&] { return in_progress; });
+  while_idle.sample(3);
+  ASSERT_EQ(idle.count(uvm::Severity::error), 1u);
+  EXPECT_FALSE(idle.messages()[0].txn.has_value());
+  EXPECT_NE(idle.messages()[0].text.find("in cycle 3 (no transaction in progress)"), std::string::npos);
 }
 
 // The ap_ctrl_hs relations on a bus driven by hand.

@@ -77,6 +77,11 @@ class AccelModel {
   virtual void write_coverage(const std::string& file) = 0;
   // A bare eval of the model with no pin copies: the baseline of the testbench-overhead figure.
   virtual void bare_cycle() = 0;
+  // The first of the design's own assertions that failed (a Verilog assert, $error or $stop;
+  // the plugins are built with Verilator --assert) as "file:line"; empty while none has. Read it
+  // after each posedge() or settle(): that is the cycle it failed in. The first failure turns
+  // the model's assertions off, so one fault prints one message.
+  virtual const std::string& assertion_failure() const = 0;
 };
 
 // Loads the plugin at `path` and makes a model; `args` go to the VerilatedContext before the

@@ -23,6 +23,22 @@
 
 namespace {
 
+// The last failed assertion on this thread (vl_stop below), until the model that ran it
+// takes it after its eval. Verilator runs vl_stop on the thread that called eval.
+thread_local std::string t_failed_assertion;
+
+}  // namespace
+
+// Verilator's runtime here is built with VL_USER_STOP (build_accel_plugin.sh), so a failed
+// assertion ($error, $stop) comes here instead of aborting the process: the testbench reports it
+// as a failure of the run (AccelModel::assertion_failure).
+void vl_stop(const char* filename, int linenum, const char* /*hier*/) {
+  if (t_failed_assertion.empty())
+    t_failed_assertion = std::string(filename && filename[0] ? filename : "(unknown file)") + ":" + std::to_string(linenum);
+}
+
+namespace {
+
 using mppi::vl::AccelInfo;
 using mppi::vl::AccelPins;
 
@@ -58,11 +74,13 @@ class VerilatedAccel final : public mppi::vl::AccelModel {
     copy_in();
     h_.posedge();
     copy_out();
+    take_assertion_failure();
   }
   void settle() override {
     copy_in();
     h_.settle();
     copy_out();
+    take_assertion_failure();
   }
   void reset(unsigned cycles) override {
     pins_.ap_rst = true;
@@ -90,6 +108,7 @@ class VerilatedAccel final : public mppi::vl::AccelModel {
 #endif
   }
   void bare_cycle() override { h_.tick(); }
+  const std::string& assertion_failure() const override { return assertion_failure_; }
 
  private:
   // The pins of hls/accel_interface.hpp: inputs to the model, outputs from it.
@@ -106,8 +125,18 @@ class VerilatedAccel final : public mppi::vl::AccelModel {
 #undef MPPI_COPY_OUT_
   }
 
+  void take_assertion_failure() {
+    if (t_failed_assertion.empty()) return;
+    if (assertion_failure_.empty()) {
+      assertion_failure_ = t_failed_assertion;
+      h_.context().assertOn(false);
+    }
+    t_failed_assertion.clear();
+  }
+
   mppi::vl::ModelHarness<Vmppi_accel> h_;
   AccelInfo info_;
+  std::string assertion_failure_;
   AccelPins pins_;
 };
 

@@ -51,9 +51,11 @@ vcoverage=()
 [[ $coverage == 1 ]] && vcoverage=(--coverage --coverage-max-width "$cov_width")
 log="$work/build.log"
 # -Wno-fatal: lint is its own test (tests/CMakeLists.txt); a mutant or foreign Verilog that
-# warns must still build. X values random per +verilator+seed+ (x_random_args).
+# warns must still build. X values random per +verilator+seed+ (x_random_args). --assert: the
+# design's own assertions run (the generated top's idle checks); the runtime is built with
+# VL_USER_STOP so a failure reaches accel_plugin.cpp instead of aborting.
 if ! verilator --cc --build -j "$jobs" --Mdir "$work/obj" --prefix Vmppi_accel --top-module mppi_accel \
-      "$trace" --trace-depth "$depth" --x-assign unique --x-initial unique -Wno-fatal "${vthreads[@]}" "${vcoverage[@]}" \
+      "$trace" --trace-depth "$depth" --assert --x-assign unique --x-initial unique -Wno-fatal "${vthreads[@]}" "${vcoverage[@]}" \
       -CFLAGS "-fPIC $opt" -O3 "${sources[@]}" >"$log" 2>&1; then
   echo "build_accel_plugin.sh: Verilator failed on $rtl (log: $log):" >&2
   grep -m 5 '%Error' "$log" >&2 || tail -n 5 "$log" >&2
@@ -70,7 +72,8 @@ vroot=$(verilator --getenv VERILATOR_ROOT)
 # The runtime (verilated.o, the trace writer, threads): without --exe, --build makes only the
 # model's archive; the generated makefile knows the rest (VM_GLOBAL_FAST/SLOW).
 globals=$(sed -n '/^VM_GLOBAL_\(FAST\|SLOW\) += /,/^$/p' "$work/obj/Vmppi_accel_classes.mk" | grep -v 'VM_GLOBAL' | tr -d '\\\t ' | sed '/^$/d;s/$/.o/')
-if ! make -C "$work/obj" -f Vmppi_accel.mk -j "$jobs" OPT_FAST="-fPIC $opt" OPT_SLOW="-fPIC $opt" $globals >>"$log" 2>&1; then
+if ! make -C "$work/obj" -f Vmppi_accel.mk -j "$jobs" OPT_FAST="-fPIC $opt" OPT_SLOW="-fPIC $opt" \
+      OPT_GLOBAL="-Os -DVL_USER_STOP" $globals >>"$log" 2>&1; then
   echo "build_accel_plugin.sh: building the Verilator runtime failed (log: $log)" >&2
   tail -n 5 "$log" >&2
   exit 1

@@ -56,6 +56,8 @@ AccelEnvironment::AccelEnvironment(vl::AccelModel& model, uvm::Clock& clock, uvm
       ap_vld_("ap_vld", reports),
       watchdog_("watchdog", reports, [this] { return ctrl_.oldest(); },
                 watchdog_of(model.info(), kp, config.watchdog_cycles)),
+      assertions_("design_assertions", reports, [this] { return model_.assertion_failure(); },
+                  [this] { return ctrl_.oldest(); }),
       coverage_(kp, model.info().G) {
   const vl::AccelInfo& info = model.info();
   if (info.K && (info.K != kp.K || info.N != kp.N))
@@ -107,7 +109,7 @@ Check& AccelEnvironment::check(Args&&... args) {
 
 void AccelEnvironment::connect_checks() {
   // Pin level (uvm_lite): the ap_ctrl_hs relations every cycle, each ap_vld exactly once per
-  // transaction in its ap_done cycle, the watchdog.
+  // transaction in its ap_done cycle, the watchdog, the design's own assertions.
   add(protocol_);
   ap_vld_.watch("j_min", j_min_.port);
   ap_vld_.watch("weight_sum", weight_sum_.port);
@@ -117,6 +119,7 @@ void AccelEnvironment::connect_checks() {
   ctrl_.finished.connect([this](const uvm::TxnTiming& t) { ap_vld_.done(t); });
   add(ap_vld_);
   add(watchdog_);
+  add(assertions_);
   // Per finished transaction (checks/).
   exact_ = &check<ScoreboardCheck>("csim_scoreboard", reports_);
   golden_ = &check<ScoreboardCheck>("golden_scoreboard", reports_, GoldenCheck(*kp_));

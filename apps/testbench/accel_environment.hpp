@@ -4,7 +4,8 @@
 // transaction on its analysis port, to which the checks (connect_checks: the two scoreboards,
 // bit-exact vs the C simulation and within the kernel tolerance of golden, read-once,
 // write-once, write phase, latency) and the records and coverage subscribe; pin-level checks
-// (ap_ctrl_hs relations, ap_vld timing, watchdog) watch the agents. Per transaction it keeps a
+// (ap_ctrl_hs relations, ap_vld timing, watchdog) watch the agents, and the design's own
+// assertions (Verilator --assert) are checked every cycle. Per transaction it keeps a
 // record: timing, pass/fail, and the coverage values.
 #pragma once
 
@@ -26,6 +27,7 @@
 #include "uvm_lite/ap_ctrl_hs_check.hpp"
 #include "uvm_lite/ap_memory.hpp"
 #include "uvm_lite/ap_vld_check.hpp"
+#include "uvm_lite/assertion_check.hpp"
 #include "uvm_lite/environment.hpp"
 #include "uvm_lite/scalar.hpp"
 #include "uvm_lite/scoreboard.hpp"
@@ -134,6 +136,7 @@ class AccelEnvironment : public uvm::Environment {
   uvm::ApCtrlHsCheck<uvm::ApCtrlBus<Pins>> protocol_;
   uvm::ApVldCheck ap_vld_;
   uvm::Watchdog watchdog_;
+  uvm::AssertionCheck assertions_;  // the design's own (generated idle checks)
   // Transaction checks (checks/), owned here; the two scoreboards also by name for the tests.
   std::vector<std::unique_ptr<TransactionCheck>> checks_;
   ScoreboardCheck* exact_ = nullptr;

@@ -242,7 +242,11 @@ void aggregate(const std::vector<FileResult>& results, Aggregate& a) {
       ++id;
     }
     for (const auto& m : f.messages)
-      if (m.severity >= uvm::Severity::error && !m.txn) a.merged.error(f.name, m.text);
+      if (m.severity >= uvm::Severity::error && !m.txn) {
+        a.merged.error(f.name, m.text);
+        // An error of no transaction (protocol, an assertion while idle) is a failure too.
+        if (a.first_failure.empty()) a.first_failure = f.name + ": [" + m.id + "] " + m.text;
+      }
     offset += f.cycles;
     s.cycles += f.cycles;
     s.sim_seconds += f.sim_seconds;

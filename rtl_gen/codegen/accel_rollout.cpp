@@ -32,19 +32,19 @@ Section step_weights(const Layout& l) {
 
 Section loop_schedule(const Layout& l) {
   const int D = l.loop_delay, tw = l.step_w;
-  const auto start_tap = [&](int k) { return index(ref("start_d"), number(k).with_mark(mark("start", "start_d"))); };
+  const auto start_tap = [&](int k) { return index(ref(kStartDelayLine), number(k).with_mark(mark("start", kStartDelayLine))); };
   Section s = {
       comment("Rollout: the seed loop starts with the phase, the noise loop L_seed later, the rollout loop"),
       comment("L_seed + L_noise later, and the rollout outputs (ro) L_rollout after that."),
-      reg("start_d", Range{D, 1}),
-      always_ff("ap_clk", {assign(ref("start_d"), ternary(ref("ap_rst"), dec(D, 0),
-                                                          concat({slice(ref("start_d"), D - 1, 1), ref("roll_start")})))}),
+      reg(kStartDelayLine, Range{D, 1}),
+      always_ff("ap_clk", {assign(ref(kStartDelayLine), ternary(ref("ap_rst"), dec(D, 0),
+                                                                concat({slice(ref(kStartDelayLine), D - 1, 1), ref("roll_start")})))}),
       wire("sl_start", std::nullopt, ref("roll_start")).with_stage(1),
       wire("nl_start", std::nullopt, start_tap(l.depths.seed)).with_stage(1),
       wire("rl_start", std::nullopt, start_tap(l.depths.seed + l.depths.noise)),
       wire("ro_start", std::nullopt, start_tap(D)),
   };
-  for (const char* c : {"sl", "nl", "rl", "ro"})
+  for (const char* c : kLoopCounters)
     for (Item& i : loop_counter(l, c, c[0] == 's' || c[0] == 'n' ? 1 : 2)) s.push_back(std::move(i));
   s.push_back(wire("rl_t0", std::nullopt, eq(ref("rl_t"), dec(tw, 0))));
   s.push_back(wire("rl_u_steer", bits(tw + 1), concat({ref("rl_t"), bit(false)})));

@@ -103,6 +103,16 @@ Stmt block(std::vector<Stmt> body) {
   return s;
 }
 
+Stmt assert_(Expr cond, std::string message) {
+  if (message.find_first_of("\"\\") != std::string::npos)
+    throw std::invalid_argument("vast: an assertion message holds a quote or backslash: " + message);
+  Stmt s;
+  s.kind = StmtKind::kAssert;
+  s.cond = std::move(cond);
+  s.var = std::move(message);
+  return s;
+}
+
 Item comment(std::string text) {
   Item i;
   i.kind = ItemKind::kComment;
@@ -386,6 +396,11 @@ void print_stmt(const Stmt& s, int indent, std::string& out) {
       print_stmts(s.body, indent + 2, out);
       out += spaces(indent) + "end";
       break;
+    case StmtKind::kAssert:
+      out += "assert (";
+      print_expr(s.cond, out);
+      out += ") else $error(\"" + s.var + "\");";
+      break;
   }
   trailing_comment(s.comment, out);
 }
@@ -556,6 +571,7 @@ struct Walker {
         stmts(s.body);
         break;
       case StmtKind::kBlock: stmts(s.body); break;
+      case StmtKind::kAssert: root(s.cond, Slot::kAssertCond); break;
     }
     ctx.stmts.pop_back();
     pop_stage(s.stage);

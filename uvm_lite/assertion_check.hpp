@@ -1,0 +1,46 @@
+// AssertionCheck: the design's own assertions, as its simulator reports them (Verilator --assert:
+// a failed assert, $error or $stop), every cycle. The first failure is an error naming its cycle
+// and the transaction in progress, if any (`oldest`, ApCtrlHsAgent::oldest(): one whose ap_start
+// the design took in that cycle counts); later ones are not reported (one fault, one report).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "uvm_lite/component.hpp"
+#include "uvm_lite/report_server.hpp"
+#include "uvm_lite/txn_timing.hpp"
+
+namespace mppi::uvm {
+
+class AssertionCheck : public Component {
+ public:
+  using Failure = std::function<std::string()>;  // "file:line", or "" while none has failed
+  using Oldest = std::function<const TxnTiming*()>;
+  AssertionCheck(std::string name, ReportServer& reports, Failure failure, Oldest oldest)
+      : Component(std::move(name)), reports_(reports), failure_(std::move(failure)), oldest_(std::move(oldest)) {}
+
+  void sample(std::uint64_t cycle) override {
+    if (reported_) return;
+    const std::string f = failure_();
+    if (f.empty()) return;
+    reported_ = true;
+    const TxnTiming* t = oldest_();
+    const std::optional<std::uint64_t> txn = t ? std::optional<std::uint64_t>(t->id) : std::nullopt;
+    reports_.error(name(),
+                   "the design's assertion at " + f + " failed in cycle " + std::to_string(cycle) +
+                       (t ? " (transaction " + std::to_string(t->id) + " in progress)" : " (no transaction in progress)"),
+                   txn);
+  }
+
+ private:
+  ReportServer& reports_;
+  Failure failure_;
+  Oldest oldest_;
+  bool reported_ = false;
+};
+
+}  // namespace mppi::uvm
