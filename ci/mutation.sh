@@ -114,16 +114,13 @@ triage() {
 # The ids of the manifest's mutants that mutation/equivalent.tsv lists with a proof that starts
 # "proven" (an entry is a signature or a glob).
 proven_equivalents() {
-  python3 - "$manifest" "$equivalent_file" <<'EOF'
-import csv, fnmatch, os, sys
-entries = []
-if os.path.exists(sys.argv[2]):
-    for line in open(sys.argv[2]):
-        f = line.rstrip('\n').split('\t')
-        if line.strip() and not line.startswith('#') and len(f) > 2 and f[2].startswith('proven'):
-            entries.append(f[0])
+  python3 - "$manifest" "$equivalent_file" "$root/mutation" <<'EOF'
+import csv, sys
+sys.path.insert(0, sys.argv[3])
+import equivalents
+entries = [e for e in equivalents.read(sys.argv[2]) if e['proof'].startswith('proven')]
 for m in csv.DictReader(open(sys.argv[1]), delimiter='\t', quoting=csv.QUOTE_NONE):
-    if any(fnmatch.fnmatchcase(m['signature'], e) for e in entries):
+    if equivalents.listed(m['signature'], entries):
         print(m['id'])
 EOF
 }
@@ -251,25 +248,19 @@ EOF
 # The table (summary.md, results.tsv) with the equivalence list honoured, and the kill rates.
 # Exit status 1 when a mutant survived unlisted or did not build.
 summarise() {
-  python3 - "$manifest" "$out" "$equivalent_file" "$1" "$subset" <<'EOF'
-import collections, csv, fnmatch, os, sys
+  python3 - "$manifest" "$out" "$equivalent_file" "$1" "$subset" "$root/mutation" <<'EOF'
+import collections, csv, os, sys
 manifest, out, eq_file, wall, subset = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5]
-equivalent = {}
-if os.path.exists(eq_file):
-    for line in open(eq_file):
-        if line.strip() and not line.startswith('#'):
-            # signature, reason, proof (ci/formal.sh's result: proven / bounded to depth D /
-            # unproven (why)); the proof goes into the survivor's row of the table.
-            f = line.rstrip('\n').split('\t')
-            equivalent[f[0]] = (f[1] if len(f) > 1 else '') + (' [proof: %s]' % f[2] if len(f) > 2 and f[2] else
-                                                            ' [proof: none]')
+sys.path.insert(0, sys.argv[6])
+import equivalents
+entries = equivalents.read(eq_file)
 rows = []
 for m in csv.DictReader(open(manifest), delimiter='\t', quoting=csv.QUOTE_NONE):
     res = open(os.path.join(out, 'runs', m['id'], 'result')).read().rstrip('\n').split('\t')
     result, check, build_s, regress_s = (res + ['', '', '0', '0'])[:4]
     # An entry is a signature or a glob over signatures (a class of equivalent mutants).
-    listed = [p for p in equivalent if fnmatch.fnmatchcase(m['signature'], p)]
-    m['listed'] = listed[0] if listed else ''
+    listed = equivalents.listed(m['signature'], entries)
+    m['listed'] = listed[0]['pattern'] if listed else ''
     note = lambda name: (open(os.path.join(out, 'runs', m['id'], name)).read().strip()
                          if os.path.exists(os.path.join(out, 'runs', m['id'], name)) else '')
     if result == 'survived':
@@ -277,7 +268,9 @@ for m in csv.DictReader(open(manifest), delimiter='\t', quoting=csv.QUOTE_NONE):
         if note('module').startswith('killed by ctest'):
             result = 'module-killed'
     if result == 'survived' and listed:
-        result, check = 'equivalent', equivalent[listed[0]]
+        # The reason, and the proof (ci/formal.sh's result) in the survivor's row of the table.
+        e = listed[0]
+        result, check = 'equivalent', e['reason'] + ' [proof: %s]' % (e['proof'] or 'none')
     rows.append(dict(m, result=result, check=check, build_s=int(build_s or 0), regress_s=int(regress_s or 0)))
 stale = [r['id'] for r in rows if r['listed'] and r['result'] != 'equivalent']
 

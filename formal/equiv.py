@@ -20,6 +20,9 @@ from `mppi mutate --select`'s manifest). Methods:
 - noise.v's -2 ln U1 compares (formal/u1_sweep.py): "exhaustive", every value of U1 through the
   original and the mutants, after a structural check that the mutation reaches the outputs only
   through -2 ln U1.
+- a datapath mutant that formal/cut_sweeps.tsv gives a cut (formal/cut_sweep.py): "exhaustive
+  (cut)", every value of a wire of at most 24 bits of which the mutated wire is a function (yosys
+  checks that claim), the mutated wire compared with the original's.
 - mppi_accel.v: two copies of the top level, the datapath modules cut to stubs (valid pipeline
   kept, data outputs free but shared by the copies), equal outputs asserted; bounded model check
   from reset (ABC bmc3) to the design's latency + 2 or the time limit: bounded to depth D.
@@ -39,6 +42,8 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), 'mutation'))
+import equivalents  # noqa: E402
 import fv  # noqa: E402
 
 ROOT = os.path.dirname(fv.HERE)
@@ -449,7 +454,7 @@ def main():
         design = fv.Design(a.rtl)
     except RuntimeError as e:
         return usage(str(e))
-    entries = [(f[0], f[1] if len(f) > 1 else '') for f in read_tsv_pairs(a.equivalent)]
+    entries = [(e['pattern'], e['reason']) for e in equivalents.read(a.equivalent)]
     assumptions = read_assumptions(a.assumptions)
     os.makedirs(a.out, exist_ok=True)
     plan, matched_count = make_plan(list_sites(a.mppi, a.rtl), entries, assumptions, a.only)
@@ -459,6 +464,7 @@ def main():
         len(plan), len(entries), os.path.basename(design.dir), time.time() - t0), flush=True)
 
     results = prove_by_sweep(design, plan, a)
+    results.update(prove_by_cut(design, [p for p in plan if p[1] not in results], rows, a))
     results.update(prove_datapaths(design, [p for p in plan if p[1] not in results], rows, a.out, a.timeout))
     prove_top_level(design, plan, rows, results, a)
     summary = write_reports(design, entries, plan, matched_count, results, a.out)
@@ -547,6 +553,15 @@ def prove_by_sweep(design, plan, a):
         return 'refuted' if r['out_states'] else 'proven' if r['verdict'].startswith('proven') else r['verdict']
     return {r['signature']: dict(result=result(r), method='exhaustive', depth='all', seconds=secs, note=r['verdict'])
             for r in found if r['signature'] in sigs}
+
+
+def prove_by_cut(design, plan, rows, a):
+    """The datapath mutants formal/cut_sweeps.tsv gives a cut: exhaustive over every value of it
+    (formal/cut_sweep.py), where the collapsed miter runs out of time (a CORDIC, an exp)."""
+    import cut_sweep  # noqa: E402 (it imports this module)
+    table = cut_sweep.read_table()
+    mine = {sig: rows[sig] for _, sig, _, _ in plan if sig in rows and cut_sweep.cut_of(sig, table)}
+    return cut_sweep.sweep(design, mine, table, os.path.join(a.out, 'cut_sweep'), a.timeout) if mine else {}
 
 
 def prove_top_level(design, plan, rows, results, a):

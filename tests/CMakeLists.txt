@@ -196,8 +196,14 @@ if(MPPI_FORMAL_YOSYS AND MPPI_FORMAL_PYTHON3)
            COMMAND ${MPPI_FORMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/formal/u1_sweep_checks.py $<TARGET_FILE:mppi>
                    ${MPPI_RTL_ACCEL_DIR}/accel_ci ${CMAKE_CURRENT_BINARY_DIR}/formal_u1_sweep)
   set_tests_properties(Formal.U1SweepChecks PROPERTIES TIMEOUT 300)
+  # formal/cut_sweep.py on one mutant with three cuts: proven, a difference found, the structure
+  # check failing (the paper design's sweeps are nightly, ci/formal.sh).
+  add_test(NAME Formal.CutSweepChecks
+           COMMAND ${MPPI_FORMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/formal/cut_sweep_checks.py $<TARGET_FILE:mppi>
+                   ${MPPI_RTL_ACCEL_DIR}/accel_ci ${CMAKE_CURRENT_BINARY_DIR}/formal_cut_sweep)
+  set_tests_properties(Formal.CutSweepChecks PROPERTIES TIMEOUT 300)
 else()
-  message(STATUS "yosys or python3 not found: Formal.VldWithDone and Formal.U1SweepChecks are not registered")
+  message(STATUS "yosys or python3 not found: Formal.VldWithDone, Formal.U1SweepChecks and Formal.CutSweepChecks are not registered")
 endif()
 # Switching activity and energy per control step (issue 10 item 6): the SAIF library on a
 # hand-written VCD (test_saif), the energy estimate's arithmetic (ci/energy.py) on a hand-made
