@@ -37,6 +37,9 @@ PROPERTIES = [
     ('u_out_once', 'each u_out address (0..2N-1) is written exactly once per transaction: no write outside a '
                    'transaction, none out of range, none twice, all written by ap_done'),
     ('idle_no_read', 'no input memory enable (x0/u_in/xref ce0) while ap_idle or outside a transaction'),
+    ('top_checks', 'the generated top\'s own checks (rtl_gen/ACCELERATOR.md, read with MPPI_TOP_CHECKS): while '
+                   'ap_idle, no loop start in the start delay line, no loop counter active, no valid register or module '
+                   'out_valid high; a loop restarted only when stopped, with its slot and step 0 then'),
     ('tail_held', 'the tail gets no new in_valid and unchanged data inputs from an in_valid until its out_valid '
                   '(the premise of the tail mutants\' proofs, formal/equiv.py)'),
 ]
@@ -76,7 +79,10 @@ def read_script(design, out, props):
     defines = ' '.join('-DPROP_%s' % p for p in props)
     r = ['read_verilog -formal -sv %s %s' % (defines, os.path.join(out, 'stub_%s.v' % n))
          for n in sorted(design.datapaths)]
-    r += ['read_verilog -sv %s' % os.path.join(design.dir, 'mppi_accel.v'),
+    # The top's own simulation checks are read only for top_checks (they assert, and a run of
+    # several properties together proves them too).
+    top = '-formal -DMPPI_TOP_CHECKS ' if 'top_checks' in props else ''
+    r += ['read_verilog %s-sv %s' % (top, os.path.join(design.dir, 'mppi_accel.v')),
           'read_verilog -formal -sv %s %s' % (defines, os.path.join(fv.HERE, 'control_props.sv')),
           'read_verilog -formal -sv %s' % os.path.join(out, 'control_top.sv'),
           'prep -top control_top',

@@ -463,7 +463,7 @@ def main():
     print('equiv: %d mutants of %d entries (%s), changed lines in %.0f s' % (
         len(plan), len(entries), os.path.basename(design.dir), time.time() - t0), flush=True)
 
-    results = prove_by_sweep(design, plan, a)
+    results, table_stale = prove_by_sweep(design, plan, a)
     results.update(prove_by_cut(design, [p for p in plan if p[1] not in results], rows, a))
     results.update(prove_datapaths(design, [p for p in plan if p[1] not in results], rows, a.out, a.timeout))
     prove_top_level(design, plan, rows, results, a)
@@ -471,7 +471,7 @@ def main():
     for g, t, _, _ in summary:
         print('equiv: %-55s %s' % (g, t))
     bad = [s for s in summary if s[1].startswith('refuted') or s[1].startswith('stale')]
-    return 1 if bad or getattr(a, 'sweep_table_stale', False) else 0
+    return 1 if bad or table_stale else 0
 
 
 def make_plan(sites, entries, assumptions, only):
@@ -530,11 +530,12 @@ def prove_datapaths(design, plan, rows, out, timeout):
 
 def prove_by_sweep(design, plan, a):
     """noise.v's mutants of -2 ln U1 and R (u1_sweep.SITES), which the collapsed miter does not
-    decide within its limit: all together by formal/u1_sweep.py (exhaustive over U1)."""
+    decide within its limit: all together by formal/u1_sweep.py (exhaustive over U1). Returns
+    (results by signature, whether the directed table it checks is stale)."""
     import u1_sweep  # noqa: E402 (it imports this module)
     sigs = sorted({sig for _, sig, _, _ in plan if u1_sweep.in_sites(sig)})
     if not sigs:
-        return {}
+        return {}, False
     # Without --only, every site of the method in one run, so the directed table is checked too.
     every = sorted(s['signature'] for s in list_sites(a.mppi, a.rtl) if u1_sweep.in_sites(s['signature'])) \
         if a.only == '*' else sigs
@@ -545,14 +546,13 @@ def prove_by_sweep(design, plan, a):
         found = u1_sweep.sweep(a.mppi, a.rtl, design.datapaths['noise'], every, work, build, a.timeout)
     except RuntimeError as e:
         return {sig: dict(result='unproven (u1_sweep: %s)' % e, method='exhaustive', depth='', seconds=0, note='')
-                for sig in sigs}
-    if u1_sweep.report(found, work, time.time() - t0, check_table=a.only == '*') != 0:
-        a.sweep_table_stale = True
+                for sig in sigs}, False
+    stale = u1_sweep.report(found, work, time.time() - t0, check_table=a.only == '*') != 0
     secs = (time.time() - t0) / len(every)
     def result(r):
         return 'refuted' if r['out_states'] else 'proven' if r['verdict'].startswith('proven') else r['verdict']
     return {r['signature']: dict(result=result(r), method='exhaustive', depth='all', seconds=secs, note=r['verdict'])
-            for r in found if r['signature'] in sigs}
+            for r in found if r['signature'] in sigs}, stale
 
 
 def prove_by_cut(design, plan, rows, a):

@@ -352,13 +352,13 @@ TEST(Vast, WalksAndEditsRootsAndNodes) {
 TEST(Vast, PrintsAndWalksAssertions) {
   using namespace vast;
   Item a = always_ff("clk", {if_(ref("idle"), {assert_(unary("!", ref("busy")), "idle: busy is high")})});
-  EXPECT_EQ(text(a), "  always @(posedge clk) if (idle) assert (!busy) else $error(\"idle: busy is high\");\n");
+  EXPECT_EQ(text(a), "  always @(posedge clk) if (idle) assert (!busy);  // idle: busy is high\n");
   std::vector<std::string> roots;
   for_each_root(a, [&](const Expr& e, const RootContext& c) {
     roots.push_back(print(e) + (c.slot == Slot::kAssertCond ? ":assert" : ""));
   });
   EXPECT_EQ(roots, (std::vector<std::string>{"idle", "!busy:assert"}));
-  EXPECT_THROW(assert_(ref("x"), "a \"quoted\" text"), std::invalid_argument);
+  EXPECT_THROW(assert_(ref("x"), "two\nlines"), std::invalid_argument);
 }
 
 TEST(Vast, InstancesFollowTheModulesPorts) {

@@ -652,6 +652,42 @@ TEST(UvmLiteApVldCheck, ExactlyOnceInTheDoneCycle) {
   EXPECT_NE(rs.messages().back().text.find("s_ap_vld high in cycle 31 after the last ap_done"), std::string::npos);
 }
 
+// A write-only port (an output array) takes writes; ce without we there is a read of an output:
+// one error, with its first cycle.
+struct WoPins {
+  std::uint64_t address = 0, d = 0;
+  bool ce = false, we = false;
+};
+struct WoBus {
+  static constexpr bool kReadable = false;
+  WoPins* p;
+  std::uint64_t address() const { return p->address; }
+  bool ce() const { return p->ce; }
+  bool we() const { return p->we; }
+  std::uint64_t d() const { return p->d; }
+  void q(std::uint64_t) {}
+};
+
+TEST(UvmLiteApMemory, AReadOfAWriteOnlyPortIsAnError) {
+  WoPins pins;
+  uvm::ReportServer rs(nullptr);
+  uvm::ApMemory out("out", 4, 8);
+  uvm::ApMemoryPort<WoBus> port("out_port", WoBus{&pins}, out, rs);
+  pins.ce = pins.we = true;
+  pins.address = 1;
+  pins.d = 7;
+  port.sample(0);
+  EXPECT_EQ(rs.count(uvm::Severity::error), 0u);
+  EXPECT_EQ(out.words()[1], 7u);
+  pins.we = false;
+  port.sample(1);
+  port.sample(2);
+  ASSERT_EQ(rs.count(uvm::Severity::error), 1u);
+  EXPECT_NE(rs.messages()[0].text.find("ce0 without we0 on write-only out (a read of an output array) in cycle 1, address 1"),
+            std::string::npos);
+  EXPECT_EQ(port.reads(), 0u);
+}
+
 // The design's own assertions: nothing while none failed; the first failure once, with the
 // transaction in progress, or none while idle.
 TEST(UvmLiteAssertionCheck, ReportsTheFirstFailureOnceWithItsTransaction) {

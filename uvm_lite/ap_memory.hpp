@@ -4,8 +4,12 @@
 // BRAM does; a write (ce, we) stores d and is captured. Addresses outside the array are errors;
 // an out-of-range read returns a poison word so the damage also shows in the results.
 //
+// A write-only port (an output array: Bus::kReadable false) has no q: ce without we there is a
+// read of an output, a protocol error (reported once per port, with its first cycle).
+//
 // Bus: std::uint64_t address() const; bool ce() const; bool we() const; std::uint64_t d() const;
-//      void q(std::uint64_t);   (vitis_buses.hpp makes these for Vitis-named ports)
+//      void q(std::uint64_t); optional static constexpr bool kReadable (default true)
+//      (vitis_buses.hpp makes these for Vitis-named ports)
 #pragma once
 
 #include <cstdint>
@@ -53,6 +57,15 @@ class ApMemory {
   std::vector<Write> writes_;
 };
 
+// Whether a bus's port may read (Bus::kReadable, true when the bus does not say).
+template <class Bus>
+constexpr bool readable() {
+  if constexpr (requires { Bus::kReadable; })
+    return Bus::kReadable;
+  else
+    return true;
+}
+
 template <class Bus>
 class ApMemoryPort : public Component {
  public:
@@ -88,6 +101,11 @@ class ApMemoryPort : public Component {
         reports_.error(name(), "write outside " + memory_.name() + ": address " +
                                    std::to_string(a) + " (depth " +
                                    std::to_string(memory_.depth()) + ")");
+    } else if (!readable<Bus>()) {
+      if (!read_of_output_reported_)
+        reports_.error(name(), "ce0 without we0 on write-only " + memory_.name() + " (a read of an output array) in cycle " +
+                                   std::to_string(cycle) + ", address " + std::to_string(a));
+      read_of_output_reported_ = true;
     } else {
       ++reads_;
       last_read_ = cycle;
@@ -116,6 +134,7 @@ class ApMemoryPort : public Component {
   std::deque<Pending> pending_;
   std::uint64_t reads_ = 0;
   std::optional<std::uint64_t> last_read_;
+  bool read_of_output_reported_ = false;
 };
 
 }  // namespace mppi::uvm

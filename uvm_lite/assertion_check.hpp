@@ -18,7 +18,7 @@ namespace mppi::uvm {
 
 class AssertionCheck : public Component {
  public:
-  using Failure = std::function<std::string()>;  // "file:line", or "" while none has failed
+  using Failure = std::function<std::string()>;  // where and what failed, or "" while nothing has
   using Oldest = std::function<const TxnTiming*()>;
   AssertionCheck(std::string name, ReportServer& reports, Failure failure, Oldest oldest)
       : Component(std::move(name)), reports_(reports), failure_(std::move(failure)), oldest_(std::move(oldest)) {}

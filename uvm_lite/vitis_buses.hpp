@@ -42,6 +42,7 @@ struct ApCtrlBus {
 #define MPPI_AP_MEMORY_WO_BUS(Name, port, n)                                      \
   template <class Top>                                                            \
   struct Name {                                                                   \
+    static constexpr bool kReadable = false; /* an output array: no q */         \
     MPPI_AP_MEMORY_BUS_COMMON_(port, n)                                           \
     bool we() const { return top->port##_we##n; }                                 \
     std::uint64_t d() const { return top->port##_d##n; }                          \

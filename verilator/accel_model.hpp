@@ -78,7 +78,8 @@ class AccelModel {
   // A bare eval of the model with no pin copies: the baseline of the testbench-overhead figure.
   virtual void bare_cycle() = 0;
   // The first of the design's own assertions that failed (a Verilog assert, $error or $stop;
-  // the plugins are built with Verilator --assert) as "file:line"; empty while none has. Read it
+  // the plugins are built with Verilator --assert) as "file:line (its source line's comment)";
+  // empty while none has. Read it
   // after each posedge() or settle(): that is the cycle it failed in. The first failure turns
   // the model's assertions off, so one fault prints one message.
   virtual const std::string& assertion_failure() const = 0;

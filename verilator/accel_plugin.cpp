@@ -2,6 +2,7 @@
 // it came from) in a vl::ModelHarness, with its ports copied to and from AccelPins around every
 // eval. Compiled once per design by build_accel_plugin.sh; MPPI_ACCEL_INFO names the generator's
 // info struct when there is one.
+#include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -27,14 +28,30 @@ namespace {
 // takes it after its eval. Verilator runs vl_stop on the thread that called eval.
 thread_local std::string t_failed_assertion;
 
+// What the failed assertion's source line says of it: its trailing comment (the generated top
+// writes what each check means there), or the statement itself; "" when the file is gone.
+std::string source_note(const char* filename, int linenum) {
+  std::ifstream in(filename ? filename : "");
+  std::string line;
+  for (int i = 0; i < linenum; ++i)
+    if (!std::getline(in, line)) return "";
+  const std::size_t comment = line.find("//");
+  std::string note = comment == std::string::npos ? line : line.substr(comment + 2);
+  note.erase(0, note.find_first_not_of(" \t"));
+  note.erase(note.find_last_not_of(" \t\r") + 1);
+  return note;
+}
+
 }  // namespace
 
 // Verilator's runtime here is built with VL_USER_STOP (build_accel_plugin.sh), so a failed
 // assertion ($error, $stop) comes here instead of aborting the process: the testbench reports it
 // as a failure of the run (AccelModel::assertion_failure).
 void vl_stop(const char* filename, int linenum, const char* /*hier*/) {
-  if (t_failed_assertion.empty())
-    t_failed_assertion = std::string(filename && filename[0] ? filename : "(unknown file)") + ":" + std::to_string(linenum);
+  if (!t_failed_assertion.empty()) return;
+  t_failed_assertion = std::string(filename && filename[0] ? filename : "(unknown file)") + ":" + std::to_string(linenum);
+  const std::string note = source_note(filename, linenum);
+  if (!note.empty()) t_failed_assertion += " (" + note + ")";
 }
 
 namespace {

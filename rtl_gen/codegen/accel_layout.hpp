@@ -78,9 +78,10 @@ Section lane_sum_tree(const Layout& l);
 Section tail_and_writes(const Layout& l, const Modules& modules);
 Section phase_fsm(const Layout& l);
 Section waveform_view(const Layout& l, std::size_t& lint_waivers);
-// Simulation-only assertions that nothing is in flight while idle (accel_checks.cpp), over the
-// top level's `items` so far (its loops, start delay line and every instance's out_valid).
-Section idle_checks(const Layout& l, const std::vector<vast::Item>& items);
+// Simulation-only assertions (accel_checks.cpp): nothing in flight while idle, over the top
+// level's `items` so far (its loops, start delay line, valid registers and every instance's
+// out_valid); a loop restarted only when stopped, its slot and step 0 then.
+Section top_checks(const Layout& l, const std::vector<vast::Item>& items);
 
 // The rollout phase's loop counters (ACCELERATOR.md) and the shift register of their starts.
 inline constexpr const char* kLoopCounters[] = {"sl", "nl", "rl", "ro"};

@@ -49,7 +49,10 @@ Section load_phase(const Layout& l) {
        if_(lt(lc, count(2 * N)), {assign(index(ref("u_rf"), low_bits(lc, la_w, l.u_address_w)), ref("u_in_q0"))}),
        case_(slice(lc, 1, 0), {xref_word({dec(2, 0)}, "ref_x_rf", l.pos_w), xref_word({dec(2, 1)}, "ref_y_rf", l.pos_w),
                                xref_word({dec(2, 2)}, "ref_yaw_rf", l.yaw_w), xref_word({}, "ref_v_rf", l.vel_w)})});
-  s.push_back(always_ff("ap_clk", {assign(lc, la), assign(ref("lc_valid"), ref("loading")), capture}));
+  // The valid bit is reset: after a one-cycle reset from a power-up state in S_LOAD it would
+  // otherwise write the register files while idle (the idle checks, accel_checks.cpp).
+  s.push_back(always_ff("ap_clk", {assign(lc, la), assign(ref("lc_valid"), ternary(ref("ap_rst"), bit(false), ref("loading"))),
+                                   capture}));
   s.push_back(blank());
   for (Item& i : s) i.stage = 2;
   return s;

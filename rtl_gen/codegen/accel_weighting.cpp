@@ -105,7 +105,9 @@ Section weighting_counters(const Layout& l) {
       reg("nr", bits(l.lane_address_w)),
       reg("rd_valid").with_mark(mark("valid", "rd_valid")),
       valid_wire("wc_issue", land(eq(ref("state"), ref("S_WEIGHT")), lt(ref("wc"), dec(wc_w, static_cast<u128>(l.reader_depth))))),
-      always_ff("ap_clk", {assign(ref("rd_valid"), ref("wc_issue")), row}),
+      // Reset, so a power-up state in S_WEIGHT sends the weight modules no token after a one-cycle
+      // reset (formal/control.py's top_checks found it).
+      always_ff("ap_clk", {assign(ref("rd_valid"), ternary(ref("ap_rst"), bit(false), ref("wc_issue"))), row}),
   };
   for (Item& i : s) i.stage = 3;
   return s;

@@ -29,7 +29,7 @@ vast::Module top_module(const accel::Layout& l, const accel::Modules& modules, s
   parts.push_back(accel::waveform_view(l, lint_waivers));
   for (auto& part : parts)
     for (auto& item : part) m.items.push_back(std::move(item));
-  for (auto& item : accel::idle_checks(l, m.items)) m.items.push_back(std::move(item));
+  for (auto& item : accel::top_checks(l, m.items)) m.items.push_back(std::move(item));
   return m;
 }
 

@@ -104,12 +104,12 @@ Stmt block(std::vector<Stmt> body) {
 }
 
 Stmt assert_(Expr cond, std::string message) {
-  if (message.find_first_of("\"\\") != std::string::npos)
-    throw std::invalid_argument("vast: an assertion message holds a quote or backslash: " + message);
+  if (message.find('\n') != std::string::npos)
+    throw std::invalid_argument("vast: an assertion message of more than one line: " + message);
   Stmt s;
   s.kind = StmtKind::kAssert;
   s.cond = std::move(cond);
-  s.var = std::move(message);
+  s.comment = std::move(message);
   return s;
 }
 
@@ -399,7 +399,7 @@ void print_stmt(const Stmt& s, int indent, std::string& out) {
     case StmtKind::kAssert:
       out += "assert (";
       print_expr(s.cond, out);
-      out += ") else $error(\"" + s.var + "\");";
+      out += ");";
       break;
   }
   trailing_comment(s.comment, out);

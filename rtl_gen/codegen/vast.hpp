@@ -109,7 +109,7 @@ enum class StmtKind : std::uint8_t {
   kCase,    // case (cond) items endcase
   kFor,     // for (int var = init; cond; var = step) body
   kBlock,   // begin body end (a one-statement body printed as a block)
-  kAssert,  // assert (cond) else $error("var"): an immediate assertion, var its message
+  kAssert,  // assert (cond);  // comment: an immediate assertion (the comment says what fails)
 };
 
 struct Stmt;
@@ -119,7 +119,7 @@ struct Stmt {
   StmtKind kind = StmtKind::kAssign;
   Expr lhs, rhs;   // assign; for: rhs = init, lhs = step
   Expr cond;       // if, case (subject), for (condition)
-  std::string var;  // for: the loop variable (declared int); assert: the message
+  std::string var;  // for: the loop variable (declared int)
   // A body of one statement is printed on the header's line; of more, as begin ... end.
   std::vector<Stmt> body, else_body;
   std::vector<CaseItem> items;  // case
@@ -157,7 +157,8 @@ Stmt if_(Expr cond, std::vector<Stmt> then_body, std::vector<Stmt> else_body = {
 Stmt case_(Expr subject, std::vector<CaseItem> items);
 Stmt for_(std::string var, Expr init, Expr cond, Expr step, std::vector<Stmt> body);
 Stmt block(std::vector<Stmt> body);
-// An immediate assertion: `message` (no double quotes or backslashes) is $error's text.
+// An immediate assertion, `message` its trailing comment (one line). No action block: Yosys
+// (read_verilog -formal) does not parse `else $error(...)`; simulators name the file and line.
 Stmt assert_(Expr cond, std::string message);
 
 // ---- module items ----------------------------------------------------------------------------

@@ -14,7 +14,7 @@ command -v ccache >/dev/null && export OBJCACHE=ccache CCACHE_DIR=${CCACHE_DIR:-
 sigs=("weight.v:operator:weight_sub_n2" "mppi_accel.v:address:u_out_address0+1" "mppi_accel.v:fsm:next:S_TREE->S_TAIL"
       "mppi_accel.v:reset:restart:nl_active:dropped")
 # The failure a mutant must give, when it matters (a regex on the first-failure line).
-declare -A must_fail_by=(["mppi_accel.v:reset:restart:nl_active:dropped"]="design_assertions\\] the design's assertion at [^ ]*/mppi_accel.v:[0-9]+ failed")
+declare -A must_fail_by=(["mppi_accel.v:reset:restart:nl_active:dropped"]="design_assertions\\] the design's assertion at [^ ]*/mppi_accel.v:[0-9]+ \\(idle: loop nl is active\\) failed")
 select=()
 for s in "${sigs[@]}"; do select+=(--select "$s"); done
 "$mppi" mutate --rtl "$rtl" --out "$work/mutants" "${select[@]}"
