@@ -92,6 +92,9 @@ class ModelHarness {
     for (const auto& a : args) argv.push_back(a.c_str());
     context_->commandArgs(static_cast<int>(argv.size()), argv.data());
     context_->traceEverOn(true);
+    // Verilator registers a model's scopes (the assertions' names) in the thread's current
+    // context: make it this model's, here and when the model goes (several models, one thread).
+    Verilated::threadContextp(context_.get());
     top_ = std::make_unique<Top>(context_.get());
     Pins::clk(*top_) = 0;
     context_->time(half_period_);
@@ -107,6 +110,8 @@ class ModelHarness {
       // A view that cannot be written: the trace itself is complete; nothing to do here.
     }
     top_->final();
+    Verilated::threadContextp(context_.get());
+    top_.reset();
   }
 
   Top& top() { return *top_; }
