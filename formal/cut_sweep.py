@@ -147,13 +147,9 @@ def sweep_one(mod, row, cut, work, timeout):
     if why:
         return dict(result='unproven (structure: %s)' % why, note='', seconds=time.time() - t0)
     open(os.path.join(work, 'sweep_top.v'), 'w').write(top_text(orig, mut, width, w_width))
-    cmd = ['verilator', '--cc', '--exe', '--build', '-j', '2', '-Wno-fatal', '-Wno-lint', '-Wno-style', '--top-module',
-           'sweep_top', '-CFLAGS', '-O2 -DCUT_BITS=%d -DDELAY=%d' % (width, delay), '-o', 'cut_sweep', 'sweep_top.v',
-           orig + '.v', mut + '.v', os.path.join(fv.HERE, 'cut_sweep.cpp')]
-    with open(os.path.join(work, 'build.log'), 'w') as log:
-        if subprocess.run(cmd, cwd=work, stdout=log, stderr=subprocess.STDOUT).returncode != 0:
-            raise RuntimeError('the sweep did not build: %s' % os.path.join(work, 'build.log'))
-    p = subprocess.run([os.path.join(work, 'obj_dir', 'cut_sweep')], capture_output=True, text=True)
+    exe = fv.build_verilated(work, 'sweep_top', ['sweep_top.v', orig + '.v', mut + '.v', os.path.join(fv.HERE, 'cut_sweep.cpp')],
+                             '-O2 -DCUT_BITS=%d -DDELAY=%d' % (width, delay), 'cut_sweep')
+    p = subprocess.run([exe], capture_output=True, text=True)
     if p.returncode != 0:
         raise RuntimeError('the sweep failed (exit %d): %s' % (p.returncode, p.stderr.strip()))
     out = dict(l.split('\t', 1) for l in p.stdout.splitlines() if l.startswith(('values', 'differing')))

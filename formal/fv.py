@@ -196,6 +196,17 @@ def held_check(mod):
             '`endif']
 
 
+def build_verilated(work, top, files, cflags, exe, ldflags=''):
+    """Verilator --cc --exe --build of `files` (in `work`) with top `top` into work/obj_dir/exe,
+    the log in work/build.log (the sweeps' simulators); RuntimeError when it does not build."""
+    cmd = ['verilator', '--cc', '--exe', '--build', '-j', '2', '-Wno-fatal', '-Wno-lint', '-Wno-style', '--top-module',
+           top, '-CFLAGS', cflags] + (['-LDFLAGS', ldflags] if ldflags else []) + ['-o', exe] + files
+    with open(os.path.join(work, 'build.log'), 'w') as log:
+        if subprocess.run(cmd, cwd=work, stdout=log, stderr=subprocess.STDOUT).returncode != 0:
+            raise RuntimeError('the sweep did not build: %s' % os.path.join(work, 'build.log'))
+    return os.path.join(work, 'obj_dir', exe)
+
+
 def yosys_escape(s):
     return s.replace('\\', '\\\\').replace('"', '\\"')
 

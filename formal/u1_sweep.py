@@ -169,13 +169,8 @@ def build_sweep(mod, rows, probes, mutant_probes, work, build_dir):
     stages = ','.join(str(p.stage) for p in mutant_probes)
     flags = '-O2 -std=c++20 -I%s -DMUTANTS=%d -DLN_STAGE=%d -DR_STAGE=%d -DMUTANT_STAGES=%s -DLATENCY=%d' % (
         ROOT, len(rows), probes[0].stage, probes[1].stage, stages, mod.latency)
-    cmd = ['verilator', '--cc', '--exe', '--build', '-j', '2', '-Wno-fatal', '-Wno-lint', '-Wno-style', '--top-module',
-           'sweep_top', '-CFLAGS', flags, '-LDFLAGS', '%s -fopenmp' % hls, '-o', 'u1_sweep', 'sweep_top.v'] + files + [
-               os.path.join(fv.HERE, 'u1_sweep.cpp')]
-    with open(os.path.join(work, 'build.log'), 'w') as log:
-        if subprocess.run(cmd, cwd=work, stdout=log, stderr=subprocess.STDOUT).returncode != 0:
-            raise RuntimeError('the sweep did not build: %s' % os.path.join(work, 'build.log'))
-    return os.path.join(work, 'obj_dir', 'u1_sweep')
+    return fv.build_verilated(work, 'sweep_top', ['sweep_top.v'] + files + [os.path.join(fv.HERE, 'u1_sweep.cpp')], flags,
+                              'u1_sweep', '%s -fopenmp' % hls)
 
 
 def usage(msg):
