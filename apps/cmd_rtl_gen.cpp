@@ -38,21 +38,22 @@ void register_rtl_gen(CLI::App& app) {
     const rtl::AcceleratorBuild acc = rtl::emit_accelerator(kp, o->out, o->period);
     std::vector<rtl::EmittedDatapath> modules = acc.datapaths;
     modules.push_back(acc.tail);
+    modules.push_back(acc.tail_word);
     const rtl::ModuleDepths d = acc.depths;
     nlohmann::json jm = nlohmann::json::object();
-    std::printf("| %-8s | %6s | %7s | %13s | %11s |\n", "module", "nodes", "latency", "register bits", "critical ns");
-    std::printf("|----------|--------|---------|---------------|-------------|\n");
+    std::printf("| %-9s | %6s | %7s | %13s | %11s |\n", "module", "nodes", "latency", "register bits", "critical ns");
+    std::printf("|-----------|--------|---------|---------------|-------------|\n");
     for (const auto& e : modules) {
       const auto& s = e.build.schedule;
-      std::printf("| %-8s | %6zu | %7d | %13lld | %11.3f |\n", e.build.name.c_str(), e.build.graph.size(), s.latency,
+      std::printf("| %-9s | %6zu | %7d | %13lld | %11.3f |\n", e.build.name.c_str(), e.build.graph.size(), s.latency,
                   static_cast<long long>(e.emitted.register_bits), s.critical_ns);
       jm[e.build.name] = {{"nodes", e.build.graph.size()}, {"latency", s.latency},
                           {"register_bits", e.emitted.register_bits}, {"critical_ns", s.critical_ns}};
     }
     const rtl::LatencyModel& m = acc.model;
     std::printf("\nlatency model (top level of rtl_gen/ACCELERATOR.md):\n  %s\n", m.formula.c_str());
-    std::printf("  K=%d N=%d P=%d G=%d: load %lld + rollout %lld + weighting %lld + update %lld (tail traced: %d)\n",
-                m.K, m.N, m.P, m.G, m.load, m.rollout, m.weighting, m.update, d.tail);
+    std::printf("  K=%d N=%d P=%d G=%d: load %lld + rollout %lld + weighting %lld + update %lld (tail %d + tail_word %d)\n",
+                m.K, m.N, m.P, m.G, m.load, m.rollout, m.weighting, m.update, d.tail, d.tail_word);
     std::printf("  predicted %lld cycles = %.2f us at %.0f MHz; lane utilisation %.1f%%; target <= %.0f cycles: %s\n",
                 m.total, m.total * o->period / 1000.0, 1000.0 / o->period, 100.0 * m.lane_utilisation, m.target,
                 m.total <= m.target ? "met" : "MISSED");
@@ -62,7 +63,7 @@ void register_rtl_gen(CLI::App& app) {
         {"modules", jm},
         {"latency_model",
          {{"formula", m.formula}, {"G", m.G}, {"groups", m.groups}, {"load", m.load}, {"rollout", m.rollout},
-          {"weighting", m.weighting}, {"update", m.update}, {"tail", d.tail}, {"total_cycles", m.total},
+          {"weighting", m.weighting}, {"update", m.update}, {"tail", d.tail}, {"tail_word", d.tail_word}, {"total_cycles", m.total},
           {"lane_utilisation", m.lane_utilisation}, {"target_cycles", m.target}}},
         {"top_level",
          {{"module", "mppi_accel"}, {"file", "mppi_accel.v"}, {"cycles", acc.cycles}, {"cycles_formula", acc.cycles_formula},

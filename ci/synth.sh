@@ -11,7 +11,7 @@
 #           routing: an open estimate of the logic delay, not Vivado sign-off.
 # Usage: ci/synth.sh [--lanes P] [--profile NAME] [--period NS] [--timing] [--modules LIST]
 #                    [--no-top] [--check] [--parts]
-#   --modules seed,weight   only these modules (default: seed noise rollout weight tail)
+#   --modules seed,weight   only these modules (default: all, ALL_MODULES below)
 #   --no-top                skip the whole accelerator (its flattened synthesis is the slow part)
 #   --check                 exit 1 when a timed module's worst path exceeds the period
 #   --parts                 instead of the flattened whole design, the top level's own logic with
@@ -25,7 +25,8 @@
 # Tables in $OUT/synth.md (OUT default build/synth).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-LANES=4 PROFILE=paper PERIOD=5 TIMING=0 TOP=1 CHECK=0 PARTS=0 MODULES="seed noise rollout weight tail"
+ALL_MODULES="seed noise rollout weight tail tail_word"  # every generated datapath module
+LANES=4 PROFILE=paper PERIOD=5 TIMING=0 TOP=1 CHECK=0 PARTS=0 MODULES=$ALL_MODULES
 usage() { echo "synth.sh: $1 (usage: ci/synth.sh [--lanes P] [--profile NAME] [--period NS] [--timing] [--modules LIST] [--no-top] [--check] [--parts])" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -40,9 +41,9 @@ while [ $# -gt 0 ]; do
     *) usage "unknown option $1" ;;
   esac
 done
-[ "$PARTS" = 1 ] && MODULES="seed noise rollout weight tail"  # the whole design needs them all
+[ "$PARTS" = 1 ] && MODULES=$ALL_MODULES  # the whole design needs them all
 for m in $MODULES; do
-  case "$m" in seed|noise|rollout|weight|tail) ;; *) usage "--modules: unknown module '$m' (seed, noise, rollout, weight, tail)" ;; esac
+  case " $ALL_MODULES " in *" $m "*) ;; *) usage "--modules: unknown module '$m' ($ALL_MODULES)" ;; esac
 done
 [ -n "${MPPI:-}" ] || { ci/setup.sh >/dev/null; MPPI=${BUILD_DIR:-build}/apps/mppi; }
 OUT=${OUT:-${BUILD_DIR:-build}/synth}
@@ -127,7 +128,7 @@ done
 if [ "$PARTS" = 1 ]; then
   # The top level alone: the modules read as black boxes (-lib), the hierarchy kept.
   libs=""
-  for m in seed noise rollout weight tail; do libs+=" $OUT/rtl/$m.v"; done
+  for m in $ALL_MODULES; do libs+=" $OUT/rtl/$m.v"; done
   start=$(date +%s)
   (ulimit -v "${MEMLIMIT_KB:-16000000}"; yosys -q -l "$OUT/mppi_accel.own.log" -p "read_verilog -sv -lib $libs; read_verilog -sv $OUT/rtl/mppi_accel.v; synth_xilinx -family xcup -top mppi_accel; stat" >/dev/null) ||
     { echo "synth.sh: mppi_accel (top level only): synthesis failed (see $OUT/mppi_accel.own.log)" >&2; exit 1; }
@@ -139,7 +140,7 @@ if [ "$PARTS" = 1 ]; then
   if [ -n "$t" ] && [ "$(cut -f2 <<< "$t")" -gt "$period_ps" ]; then over+=" mppi_accel"; fi
   # The whole design: the top level's own cells plus each module's times its instances.
   instances=""
-  for m in seed noise rollout weight tail; do
+  for m in $ALL_MODULES; do
     [ -s "$OUT/$m.stat" ] || { echo "synth.sh: --parts needs every module's map; $m was not synthesized" >&2; exit 1; }
     n=$(grep -cE "^\s+$m [A-Za-z_][A-Za-z0-9_]* \(" "$OUT/rtl/mppi_accel.v" || true)
     instances+=" $m x $n,"

@@ -64,17 +64,6 @@ def declaration(lines, wire):
     raise RuntimeError('no wire %s with a driver' % wire)
 
 
-def changed_wire(row):
-    """The wire whose declaration the manifest row changes."""
-    names = []
-    for text in (row['original'], row['mutated']):
-        m = re.match(r'^\s*wire\s+(?:signed\s+)?(?:\[\d+:0\]\s+)?(\w+)\s*=', text)
-        names.append(m.group(1) if m else None)
-    if not names[0] or names[0] != names[1]:
-        raise RuntimeError('%s: the changed line is not one wire\'s declaration' % row['signature'])
-    return names[0]
-
-
 def cut_text(mod, lines, name, cut, observed):
     """The module renamed `name`: the cut's driver replaced by an input `sweep_cut`, and the
     observed wire as an output `sweep_w`."""
@@ -134,7 +123,7 @@ def sweep_one(mod, row, cut, work, timeout):
     """One mutant: dict(result, note, seconds)."""
     t0 = time.time()
     os.makedirs(work, exist_ok=True)
-    w = changed_wire(row)
+    w = fv.changed_wire(row)
     orig, mut = '%s_orig' % mod.name, '%s_mut' % mod.name
     text_o, width, w_width = cut_text(mod, mod.lines, orig, cut, w)
     text_m, _, _ = cut_text(mod, equiv.mutant_lines(mod, row), mut, cut, w)

@@ -196,6 +196,17 @@ def held_check(mod):
             '`endif']
 
 
+def changed_wire(row):
+    """The wire whose declaration the manifest row changes."""
+    names = []
+    for text in (row['original'], row['mutated']):
+        m = re.match(r'^\s*wire\s+(?:signed\s+)?(?:\[\d+:0\]\s+)?(\w+)\s*=', text)
+        names.append(m.group(1) if m else None)
+    if not names[0] or names[0] != names[1]:
+        raise RuntimeError('%s: the changed line is not one wire\'s declaration' % row['signature'])
+    return names[0]
+
+
 def build_verilated(work, top, files, cflags, exe, ldflags=''):
     """Verilator --cc --exe --build of `files` (in `work`) with top `top` into work/obj_dir/exe,
     the log in work/build.log (the sweeps' simulators); RuntimeError when it does not build."""

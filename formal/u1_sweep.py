@@ -48,7 +48,6 @@ SITES = ('noise.v:corner:noise_neg2_ln_*', 'noise.v:saturation:noise_sqrt_digit_
 # generator names their nodes.
 FUNCTIONS = ('neg2_ln', 'sqrt_digit')
 QUANTITY = {'neg2_ln': '-2 ln U1', 'sqrt_digit': 'R'}
-WIRE_RE = re.compile(r'^\s*wire\s+(?:\[\d+:0\]\s+)?(\w+)\s*=')
 
 
 def in_sites(sig):
@@ -124,12 +123,10 @@ def structure_check(mod, rows, mutant_probes, work, timeout):
     fan-out is the original's. With the mutant's probe cut to a free input, that fan-out must
     reach no output; uncut, it must (the check is not vacuous). On the original module, cut once
     per probe. Returns None, or the failure."""
-    wires = []
-    for row in rows:
-        m = WIRE_RE.match(row['mutated'])
-        if not m or not WIRE_RE.match(row['original']) or WIRE_RE.match(row['original']).group(1) != m.group(1):
-            return '%s: the changed line is not one wire\'s declaration' % row['signature']
-        wires.append(m.group(1))
+    try:
+        wires = [fv.changed_wire(row) for row in rows]
+    except RuntimeError as e:
+        return str(e)
     script = []
     probes = {p.function: p for p in mutant_probes}
     for name, cut in [('uncut', None)] + [('cut_' + f, p) for f, p in sorted(probes.items())]:

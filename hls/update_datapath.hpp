@@ -45,47 +45,86 @@ T normalise(const KernelParams& kp, const T& weighted_sum, const T& reciprocal) 
   return mul(weighted_sum, reciprocal, kp.fmt.update);
 }
 
-// Centred moving average over offsets [-W/2, W-1-W/2], renormalised by the samples inside
-// [0, N-1]: the count per t is a constant, so its reciprocal is a constant multiply.
-template <class T>
-T smoothed(const KernelParams& kp, const T* du, int t) {
-  const KernelFormats& f = kp.fmt;
-  if (kp.smoothing == KernelSmoothing::kNone) return du[t];
-  const int before = kp.smoothing_window / 2;
-  const int after = kp.smoothing_window - 1 - before;
+// The centred moving average over offsets [-W/2, W-1-W/2] of steps, renormalised by the samples
+// inside [0, N-1], is computed one word at a time from W taps (no smoothing: one tap, itself).
+// Tap k of word s (steer_t, accel_t interleaved) is word s + 2 (k - before) of the sequence, 0
+// outside it: a zero adds nothing to an exact sum, so every word has the same W-tap datapath and
+// the RTL streams the words through one copy of it (rtl_gen/ACCELERATOR.md, phase 5).
+inline int smoothing_taps(const KernelParams& kp) {
+  return kp.smoothing == KernelSmoothing::kNone ? 1 : kp.smoothing_window;
+}
+inline int smoothing_before(const KernelParams& kp) {
+  return kp.smoothing == KernelSmoothing::kNone ? 0 : kp.smoothing_window / 2;
+}
+// The number of taps of step t inside [0, N-1].
+inline int smoothing_count(const KernelParams& kp, int t) {
+  const int before = smoothing_before(kp), after = smoothing_taps(kp) - 1 - before;
   const int lo = t - before < 0 ? 0 : t - before;
   const int hi = t + after > kp.N - 1 ? kp.N - 1 : t + after;
-  T sum = du[lo];
-  for (int j = lo + 1; j <= hi; ++j) sum = add(sum, du[j], f.update);
-  const double inv = 1.0 / (hi - lo + 1);
-  return mul(sum, num<T>(inv, constant_format(inv, 20)), f.update);
+  return hi - lo + 1;
 }
 
-// u_t + smoothed du_t, clamped to the limit.
-template <class T>
-T updated_control(const KernelParams& kp, const T& u, const T& du, double limit) {
-  const Format c = kp.fmt.control;
-  return clamp(add(u, du, c), num<T>(-limit, c), num<T>(limit, c));
+// 1 / count as a constant of 20 significant bits (its leading one on top), and one format that
+// holds every count's constant exactly (the finest fraction, the largest value), so the product
+// with the window sum, exact before its one rounding, is the constant multiply's.
+inline Format smoothing_constant_format(int count) { return constant_format(1.0 / count, 20); }
+inline Format smoothing_reciprocal_format(const KernelParams& kp) {
+  int frac = 0, lead = -64;
+  for (int t = 0; t < kp.N; ++t) {
+    const Format c = smoothing_constant_format(smoothing_count(kp, t));
+    frac = c.f > frac ? c.f : frac;
+    lead = c.w - 1 - c.f > lead ? c.w - 1 - c.f : lead;
+  }
+  return ufix(frac + lead + 1, frac, SignalClass::kInternal);
 }
+template <class T>
+T smoothing_reciprocal(const KernelParams& kp, int t) {
+  const int count = smoothing_count(kp, t);
+  return resize(num<T>(1.0 / count, smoothing_constant_format(count)), smoothing_reciprocal_format(kp), kT, kSat);
+}
+
+// 1 / S, the normaliser of every word.
+template <class T>
+T tail_reciprocal(const KernelParams& kp, const T& S) {
+  const KernelFormats& f = kp.fmt;
+  return divide(num<T>(1.0, f.weight_sum), S, reciprocal_format(f), f.weight_sum);
+}
+
+// One word of the updated sequence: u + the smoothed du over its taps (du = tap x 1/S), clamped
+// to [lo, hi]. count_reciprocal is smoothing_reciprocal of its step (unused without smoothing).
+template <class T>
+T updated_word(const KernelParams& kp, const std::vector<T>& taps, const T& reciprocal, const T& count_reciprocal,
+               const T& u, const T& lo, const T& hi) {
+  const KernelFormats& f = kp.fmt;
+  T sum = normalise(kp, taps[0], reciprocal);
+  for (std::size_t k = 1; k < taps.size(); ++k) sum = add(sum, normalise(kp, taps[k], reciprocal), f.update);
+  const T du = kp.smoothing == KernelSmoothing::kNone ? sum : mul(sum, count_reciprocal, f.update);
+  return clamp(add(u, du, f.control), lo, hi);
+}
+
+// The clamp limits of word s: steer (even s) or accel (odd s).
+inline double word_limit(const KernelParams& kp, int s) { return s % 2 == 0 ? kp.steer_max : kp.accel_max; }
 
 // Stage 4's tail, everything after the sums: 1/S, du_t = acc_t / S, the moving average and the
-// clamped update u_t + du_t. acc and u hold steer_t, accel_t interleaved (2N words each), and so
-// does the result. The kernel runs it; rtl_gen traces it into the tail module.
+// clamped update u_t + du_t, word by word. acc and u hold steer_t, accel_t interleaved (2N words
+// each), and so does the result. The kernel runs it; rtl_gen traces one word of it into the tail
+// module (updated_word with 1/S in front).
 template <class T>
 std::vector<T> updated_sequence(const KernelParams& kp, const std::vector<T>& acc, const T& S, const std::vector<T>& u) {
-  const KernelFormats& f = kp.fmt;
-  const std::size_t N = static_cast<std::size_t>(kp.N);
-  const T reciprocal = divide(num<T>(1.0, f.weight_sum), S, reciprocal_format(f), f.weight_sum);
-  std::vector<T> du_steer, du_accel;
-  for (std::size_t t = 0; t < N; ++t) {
-    du_steer.push_back(normalise(kp, acc[2 * t], reciprocal));
-    du_accel.push_back(normalise(kp, acc[2 * t + 1], reciprocal));
-  }
+  const Format c = kp.fmt.control;
+  const int words = 2 * kp.N;
+  const T reciprocal = tail_reciprocal(kp, S);
+  const T zero = num<T>(0.0, kp.fmt.update);
   std::vector<T> u_new;
-  for (std::size_t t = 0; t < N; ++t) {
-    const int ti = static_cast<int>(t);
-    u_new.push_back(updated_control(kp, u[2 * t], smoothed(kp, du_steer.data(), ti), kp.steer_max));
-    u_new.push_back(updated_control(kp, u[2 * t + 1], smoothed(kp, du_accel.data(), ti), kp.accel_max));
+  for (int s = 0; s < words; ++s) {
+    std::vector<T> taps;
+    for (int k = 0; k < smoothing_taps(kp); ++k) {
+      const int i = s + 2 * (k - smoothing_before(kp));
+      taps.push_back(i >= 0 && i < words ? acc[static_cast<std::size_t>(i)] : zero);
+    }
+    const double limit = word_limit(kp, s);
+    u_new.push_back(updated_word(kp, taps, reciprocal, smoothing_reciprocal<T>(kp, s / 2), u[static_cast<std::size_t>(s)],
+                                 num<T>(-limit, c), num<T>(limit, c)));
   }
   return u_new;
 }

@@ -121,7 +121,8 @@ void attach_trees(VerilogDesign& d) {
   kp.P = static_cast<int>(info_value(text, "kP", info));
   kp.fmt = hls::make_formats({});
   const AcceleratorBuild b = build_accelerator(kp, 1000.0 / info_value(text, "kClockMhz", info));
-  std::map<std::string, const vast::Module*> trees = {{"mppi_accel.v", &b.top}, {"tail.v", &b.tail.emitted.module}};
+  std::map<std::string, const vast::Module*> trees = {{"mppi_accel.v", &b.top}, {"tail.v", &b.tail.emitted.module},
+                                                              {"tail_word.v", &b.tail_word.emitted.module}};
   for (const auto& e : b.datapaths) trees[e.build.name + ".v"] = &e.emitted.module;
   for (auto& f : d.files) {
     const auto it = trees.find(f.name);

@@ -18,7 +18,7 @@ namespace {
 
 int datapath_stage(const std::string& file) {
   static const std::map<std::string, int> stages = {
-      {"seed.v", 1}, {"noise.v", 1}, {"rollout.v", 2}, {"weight.v", 3}, {"tail.v", 4}};
+      {"seed.v", 1}, {"noise.v", 1}, {"rollout.v", 2}, {"weight.v", 3}, {"tail.v", 4}, {"tail_word.v", 4}};
   const auto it = stages.find(file);
   return it == stages.end() ? 0 : it->second;
 }

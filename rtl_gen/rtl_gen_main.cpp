@@ -29,8 +29,8 @@ int main(int argc, char** argv) {
     kp.validate();
     if (accel) {
       const auto a = mppi::rtl::emit_accelerator(kp, out_dir, period_ns, suffix);
-      std::printf("mppi_accel K=%d N=%d P=%d G=%d: tail latency %d, %lld cycles ap_start -> ap_done (model %lld)\n", kp.K,
-                  kp.N, kp.P, a.model.G, a.depths.tail, a.cycles, a.model.total);
+      std::printf("mppi_accel K=%d N=%d P=%d G=%d: tail latencies %d + %d, %lld cycles ap_start -> ap_done (model %lld)\n",
+                  kp.K, kp.N, kp.P, a.model.G, a.depths.tail, a.depths.tail_word, a.cycles, a.model.total);
       return 0;
     }
     for (const auto& e : mppi::rtl::emit_datapaths(kp, out_dir, period_ns, suffix)) {

@@ -125,7 +125,7 @@ endif()
 # the C simulation (test_rtl_accel, on the plugins of verilator/).
 foreach(tag IN ITEMS ci paper odd)
   set(d ${MPPI_RTL_ACCEL_DIR}/accel_${tag})
-  mppi_rtl_lint(mppi_accel_${tag} mppi_accel ${d}/mppi_accel.v ${d}/seed.v ${d}/noise.v ${d}/rollout.v ${d}/weight.v ${d}/tail.v)
+  mppi_rtl_lint(mppi_accel_${tag} mppi_accel ${d}/mppi_accel.v ${d}/seed.v ${d}/noise.v ${d}/rollout.v ${d}/weight.v ${d}/tail.v ${d}/tail_word.v)
 endforeach()
 # The Verilated accelerator (verilator/ plugins) against the C simulation: a hand-written driver
 # (test_rtl_accel) and the MPPI testbench on uvm_lite (test_testbench: the regression on subsets

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iostream>
 #include <random>
+#include <tuple>
 
 #include "apps/csim/csim_accuracy.hpp"
 #include "apps/csim/csim_controller.hpp"
@@ -224,4 +225,45 @@ TEST(Kernel, RejectsAKTooLargeForExactSums) {
   EXPECT_NO_THROW(kernel_params(p, 4));  // K = 2048: 2048 * 8.2 < 2^15
   p.K = 8192;
   EXPECT_THROW(kernel_params(p, 4), std::invalid_argument);
+}
+
+// The tail word by word (hls::updated_word over zero-padded taps, one 1/count format) against the
+// moving average written out directly: du_t = acc_t / S, the window [lo, hi] of steps inside the
+// sequence summed in order, times the constant 1/count of 20 significant bits, + u_t, clamped.
+// Every acc and u over the whole of its format (extremes included, so sums and adds saturate),
+// S over [1, K], both smoothing kinds and windows wider than the sequence.
+TEST(Kernel, TailWordByWordIsTheMovingAverage) {
+  std::mt19937_64 rng(20261221);
+  for (const auto& [N, W, smooth] : std::vector<std::tuple<int, int, bool>>{{16, 10, true}, {8, 10, true}, {3, 10, true}, {16, 3, true}, {16, 10, false}}) {
+    hls::KernelParams kp = kernel_params(profile("paper"), 4);
+    kp.N = N;
+    kp.smoothing_window = W;
+    kp.smoothing = smooth ? hls::KernelSmoothing::kMovingAverage : hls::KernelSmoothing::kNone;
+    const hls::KernelFormats& f = kp.fmt;
+    const auto any = [&](hls::Format fmt) {
+      const int64_t r = std::uniform_int_distribution<int64_t>(fmt.min_raw(), fmt.max_raw())(rng);
+      const int pick = static_cast<int>(rng() % 8);
+      return hls::Fixed{pick == 0 ? fmt.min_raw() : pick == 1 ? fmt.max_raw() : pick < 5 ? r >> (rng() % fmt.w) : r, fmt};
+    };
+    for (int trial = 0; trial < 200; ++trial) {
+      std::vector<hls::Fixed> acc, u;
+      for (int i = 0; i < 2 * N; ++i) acc.push_back(any(f.update));
+      for (int i = 0; i < 2 * N; ++i) u.push_back(any(f.control));
+      const hls::Fixed S = hls::from_double(1.0 + std::uniform_real_distribution<double>(0.0, kp.K - 1.0)(rng), f.weight_sum);
+      const std::vector<hls::Fixed> got = hls::updated_sequence(kp, acc, S, u);
+      const hls::Fixed r = hls::divide(hls::from_double(1.0, f.weight_sum), S, hls::reciprocal_format(f), f.weight_sum);
+      for (int s = 0; s < 2 * N; ++s) {
+        const int t = s / 2, c = s % 2;
+        const int lo = smooth ? std::max(0, t - W / 2) : t, hi = smooth ? std::min(N - 1, t + W - 1 - W / 2) : t;
+        hls::Fixed sum = hls::mul(acc[static_cast<std::size_t>(2 * lo + c)], r, f.update);
+        for (int j = lo + 1; j <= hi; ++j) sum = hls::add(sum, hls::mul(acc[static_cast<std::size_t>(2 * j + c)], r, f.update), f.update);
+        const double inv = 1.0 / (hi - lo + 1);
+        const hls::Fixed du = smooth ? hls::mul(sum, hls::from_double(inv, hls::constant_format(inv, 20)), f.update) : sum;
+        const double limit = c == 0 ? kp.steer_max : kp.accel_max;
+        const hls::Fixed want = hls::clamp(hls::add(u[static_cast<std::size_t>(s)], du, f.control),
+                                           hls::from_double(-limit, f.control), hls::from_double(limit, f.control));
+        ASSERT_EQ(got[static_cast<std::size_t>(s)].raw, want.raw) << "N " << N << " W " << W << " word " << s << " trial " << trial;
+      }
+    }
+  }
 }

@@ -7,14 +7,14 @@
 using namespace mppi::rtl;
 
 TEST(LatencyModel, PhasesAtHandComputedDepths) {
-  const ModuleDepths d{6, 27, 22, 12, 18};
+  const ModuleDepths d{6, 27, 22, 12, 18, 9};
   const LatencyModel m = predict_latency(512, 16, 4, d);
   EXPECT_EQ(m.G, 32);  // the smallest G >= 27 that divides K / P = 128 wastes no slot
   EXPECT_EQ(m.groups, 4);
   EXPECT_EQ(m.load, 2);  // the loops start with the load (L_seed + L_noise >= 4)
   EXPECT_EQ(m.rollout, 4 * 32 * 16 + 6 + 27 + 22);
   EXPECT_EQ(m.weighting, 128 / 2 + 12 + 2 + 2);  // two readers per lane, their sum, the tree
-  EXPECT_EQ(m.update, 18 + 32 + 2);
+  EXPECT_EQ(m.update, 18 + 9 + 32 + 5);  // 1/S, then the 2N words through tail_word (ACCELERATOR.md)
   EXPECT_EQ(m.total, m.load + m.rollout + m.weighting + m.update);
   EXPECT_DOUBLE_EQ(m.target, 1.25 * 2048 + 160 + 200);
   EXPECT_LE(m.total, m.target);

@@ -273,7 +273,10 @@ TEST(Mutation, PaperDesignHasEveryKindInEveryStage) {
 TEST(Mutation, ProtocolKindsOnThePaperDesign) {
   const std::vector<MutationSite> s = find_mutation_sites(paper_design());
   EXPECT_EQ(mutated(s, "mppi_accel.v:timing:j_min_ap_vld:also_S_WRITE"), "assign j_min_ap_vld = (ap_done) || state == S_WRITE;");
-  EXPECT_EQ(mutated(s, "mppi_accel.v:timing:u_out_ce0:also_idle"), "assign u_out_ce0 = (state == S_WRITE) || ap_idle;");
+  EXPECT_EQ(mutated(s, "mppi_accel.v:timing:u_out_ce0:also_idle"),
+            "assign u_out_ce0 = (state == S_TAIL && word_out_valid && tw >= 5'd2 || state == S_WRITE) || ap_idle;");
+  EXPECT_EQ(mutated(s, "mppi_accel.v:timing:u_out_ce0:also_S_TREE"),
+            "assign u_out_ce0 = (state == S_TAIL && word_out_valid && tw >= 5'd2 || state == S_WRITE) || state == S_TREE;");
   EXPECT_EQ(find(s, "mppi_accel.v:timing:u_out_we0:"), nullptr) << "we0 alone writes nothing";
   EXPECT_EQ(find(s, "mppi_accel.v:timing:x0_ce0:also_idle"), nullptr) << "the same as also_S_IDLE";
   EXPECT_EQ(mutated(s, "mppi_accel.v:handshake:ap_idle:low_at_start"), "assign ap_idle = (state == S_IDLE) && !ap_start;");

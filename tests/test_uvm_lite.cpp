@@ -696,7 +696,7 @@ TEST(UvmLiteAssertionCheck, ReportsTheFirstFailureOnceWithItsTransaction) {
   t.id = 7;
   const uvm::TxnTiming* in_progress = &t;
   uvm::ReportServer rs(nullptr);
-  uvm::AssertionCheck check("design_assertions", rs, [&] { return failure; }, [&] { return in_progress; });
+  uvm::AssertionCheck check("design_assertions", rs, failure, [&] { return in_progress; });
   check.sample(0);
   EXPECT_EQ(rs.count(uvm::Severity::error), 0u);
   failure = "top.v:12";
@@ -708,7 +708,7 @@ TEST(UvmLiteAssertionCheck, ReportsTheFirstFailureOnceWithItsTransaction) {
 
   uvm::ReportServer idle(nullptr);
   in_progress = nullptr;
-  uvm::AssertionCheck while_idle("design_assertions", idle, [&] { return failure; }, [&] { return in_progress; });
+  uvm::AssertionCheck while_idle("design_assertions", idle, failure, [&] { return in_progress; });
   while_idle.sample(3);
   ASSERT_EQ(idle.count(uvm::Severity::error), 1u);
   EXPECT_FALSE(idle.messages()[0].txn.has_value());

@@ -18,27 +18,27 @@ namespace mppi::uvm {
 
 class AssertionCheck : public Component {
  public:
-  using Failure = std::function<std::string()>;  // where and what failed, or "" while nothing has
   using Oldest = std::function<const TxnTiming*()>;
-  AssertionCheck(std::string name, ReportServer& reports, Failure failure, Oldest oldest)
-      : Component(std::move(name)), reports_(reports), failure_(std::move(failure)), oldest_(std::move(oldest)) {}
+  // `failure`: where and what failed, or "" while nothing has; the simulator keeps it (read, not
+  // copied, every cycle) and outlives the check.
+  AssertionCheck(std::string name, ReportServer& reports, const std::string& failure, Oldest oldest)
+      : Component(std::move(name)), reports_(reports), failure_(failure), oldest_(std::move(oldest)) {}
 
   void sample(std::uint64_t cycle) override {
     if (reported_) return;
-    const std::string f = failure_();
-    if (f.empty()) return;
+    if (failure_.empty()) return;
     reported_ = true;
     const TxnTiming* t = oldest_();
     const std::optional<std::uint64_t> txn = t ? std::optional<std::uint64_t>(t->id) : std::nullopt;
     reports_.error(name(),
-                   "the design's assertion at " + f + " failed in cycle " + std::to_string(cycle) +
+                   "the design's assertion at " + failure_ + " failed in cycle " + std::to_string(cycle) +
                        (t ? " (transaction " + std::to_string(t->id) + " in progress)" : " (no transaction in progress)"),
                    txn);
   }
 
  private:
   ReportServer& reports_;
-  Failure failure_;
+  const std::string& failure_;
   Oldest oldest_;
   bool reported_ = false;
 };

@@ -108,7 +108,7 @@ foreach(tag IN ITEMS external ci paper)
     set(rtl ${MPPI_RTL_ACCEL_DIR}/accel_${tag})
     # The generated files themselves, not rtl_accel's stamp: the generator rewrites only a file
     # whose text changed, so an rtl_gen edit that leaves the Verilog alone rebuilds no plugin.
-    set(deps ${rtl}/mppi_accel.v ${rtl}/tail.v ${rtl}/mppi_accel_${tag}_info.h)
+    set(deps ${rtl}/mppi_accel.v ${rtl}/tail.v ${rtl}/tail_word.v ${rtl}/mppi_accel_${tag}_info.h)
     foreach(m IN LISTS MPPI_RTL_DATAPATHS)
       list(APPEND deps ${rtl}/${m}.v)
     endforeach()

@@ -56,7 +56,7 @@ AccelEnvironment::AccelEnvironment(vl::AccelModel& model, uvm::Clock& clock, uvm
       ap_vld_("ap_vld", reports),
       watchdog_("watchdog", reports, [this] { return ctrl_.oldest(); },
                 watchdog_of(model.info(), kp, config.watchdog_cycles)),
-      assertions_("design_assertions", reports, [this] { return model_.assertion_failure(); },
+      assertions_("design_assertions", reports, model.assertion_failure(),
                   [this] { return ctrl_.oldest(); }),
       coverage_(kp, model.info().G) {
   const vl::AccelInfo& info = model.info();

@@ -21,13 +21,25 @@ Section phase_fsm(const Layout& l) {
   const Expr la = ref("la"), wc = ref("wc"), wi = ref("wi");
   const int la_w = l.load_count_w, wc_w = l.weight_count_w, wi_w = l.write_count_w;
   const std::vector<Stmt> reset = {go("S_IDLE"), assign(la, dec(la_w, 0)), assign(wc, dec(wc_w, 0)).with_stage(3),
-                                   assign(wi, dec(wi_w, 0)).with_stage(4), assign(ref("tail_sent"), bit(false)).with_stage(4)};
-  std::vector<Stmt> capture;  // the tail's results, when it is done
-  for (int i = 0; i < 2 * l.N; ++i) capture.push_back(assign(index(ref("un_rf"), i), ref("u_next_" + std::to_string(i))));
-  for (const char* out : {"u0_steer", "u0_accel", "health"}) capture.push_back(assign(ref(out), ref(std::string("tail_") + out)));
-  capture.push_back(assign(ref("weight_sum"), ref("S_all")));
-  capture.push_back(assign(wi, dec(wi_w, 0)));
-  capture.push_back(go("S_WRITE"));
+                                   assign(wi, dec(wi_w, 0)).with_stage(4), assign(ref("tail_sent"), bit(false)).with_stage(4),
+                                   assign(ref("word_feed"), bit(false)).with_stage(4)};
+  const Expr ti = ref("ti"), tw = ref("tw");
+  const int tw_w = l.u_address_w;
+  const auto word = [&](int v) { return dec(tw_w, static_cast<u128>(v)); };
+  // S_TAIL: 1/S from the tail module (one in_valid, tail_sent), then feed words 0 .. 2N-1 (ti)
+  // and take them as they come out (tw): 0 and 1 are u0, 2 .. 2N-1 are written (wi counts the
+  // writes), the last two are held for S_WRITE (accel_tail.cpp).
+  const Stmt reciprocal = if_(ref("tail_out_valid"), {assign(ref("reciprocal_r"), ref("tail_reciprocal")),
+                                                      assign(ref("health"), ref("tail_health")),
+                                                      assign(ref("weight_sum"), ref("S_all")), assign(ref("word_feed"), bit(true))});
+  const Stmt feed = if_(ref("word_feed"), {assign(ti, add(ti, word(1))), if_(eq(ti, word(2 * l.N - 1)), {assign(ref("word_feed"), bit(false))})});
+  const Expr next = ref("word_u_next");
+  const Stmt take = if_(ref("word_out_valid"),
+                        {assign(tw, add(tw, word(1))), if_(eq(tw, word(0)), {assign(ref("u0_steer"), next)}),
+                         if_(eq(tw, word(1)), {assign(ref("u0_accel"), next)}),
+                         if_(binary(tw, ">=", word(2)), {assign(wi, add(wi, dec(wi_w, 1)))}),
+                         if_(eq(tw, word(2 * l.N - 2)), {assign(index(ref("word_last"), 0), next)}),
+                         if_(eq(tw, word(2 * l.N - 1)), {assign(index(ref("word_last"), 1), next), go("S_WRITE")})});
   const Stmt phases = case_(
       ref("state"),
       {phase("S_IDLE",
@@ -40,8 +52,9 @@ Section phase_fsm(const Layout& l) {
              {assign(wc, add(wc, dec(wc_w, 1))),
               if_(eq(wc, dec(wc_w, static_cast<u128>(l.weighting_end))), {go("S_TREE")})},
              3),
-       phase("S_TREE", {block({assign(ref("tail_sent"), bit(false)), go("S_TAIL")})}, 4),
-       phase("S_TAIL", {assign(ref("tail_sent"), bit(true)), if_(ref("tail_out_valid"), std::move(capture))}, 4),
+       phase("S_TREE", {block({assign(ref("tail_sent"), bit(false)), assign(ti, word(0)), assign(tw, word(0)), assign(wi, dec(wi_w, 0)),
+                               assign(ref("word_feed"), bit(false)), go("S_TAIL")})}, 4),
+       phase("S_TAIL", {assign(ref("tail_sent"), bit(true)), reciprocal, feed, take}, 4),
        phase("S_WRITE", {assign(wi, add(wi, dec(wi_w, 1))), if_(eq(wi, dec(wi_w, static_cast<u128>(2 * l.N - 1))), {go("S_DONE")})}, 4),
        phase(nullptr, {go("S_IDLE").with_comment("S_DONE: ap_done for one cycle")}, 4)});
   return {always_ff("ap_clk", {block({if_(ref("ap_rst"), reset, {block({std::move(Stmt(phases)).with_mark(mark("fsm", "state"))})})})})

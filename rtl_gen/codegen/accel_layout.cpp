@@ -39,6 +39,7 @@ Layout make_layout(const hls::KernelParams& kp, double period_ns, const ModuleDe
   l.weight_sum_w = f.weight_sum.w;
   l.update_w = f.update.w;
   l.health_w = hls::health_format(f).w;
+  l.reciprocal_w = hls::reciprocal_format(f).w;
   l.state_word_w = std::max({l.pos_w, l.yaw_w, l.vel_w});
   l.rollout_state_w = 2 * l.pos_w + l.yaw_w + l.vel_w + l.cost_w;
 
@@ -55,6 +56,7 @@ Layout make_layout(const hls::KernelParams& kp, double period_ns, const ModuleDe
   l.lane_address_w = bits_for(l.reader_depth - 1);
   l.weight_count_w = bits_for(l.weighting_end);
   l.write_count_w = bits_for(2 * N);
+  l.tail_history = 2 * hls::smoothing_before(kp);
   // e * w exact (e unsigned, so one zero bit on top), then truncated to the update format as
   // mul(e, w, f.update) does (kTrunc; it cannot saturate: KernelParams::validate).
   l.product_w = l.weight_w + 1 + l.noise_w;

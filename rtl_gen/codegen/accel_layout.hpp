@@ -37,7 +37,7 @@ struct Layout {
   int weighting_end = 0;   // wc's last value: reader_depth + L_weight, + 1 for the readers' sum when R = 2
   // Word widths: the formats', and the widest state word (x0 and xref words).
   int pos_w = 0, yaw_w = 0, vel_w = 0, control_w = 0, noise_w = 0, cost_w = 0, weight_w = 0, weight_sum_w = 0;
-  int update_w = 0, health_w = 0, state_word_w = 0;
+  int update_w = 0, health_w = 0, reciprocal_w = 0, state_word_w = 0;
   int rollout_state_w = 0;  // x, y, yaw, v, cost side by side (the rollout feedback)
   // Counter and address widths.
   int u_address_w = 0;     // 2N words
@@ -49,6 +49,9 @@ struct Layout {
   int lane_address_w = 0;  // a reader's memory address: 0 .. K/(P R) - 1
   int weight_count_w = 0;  // the weighting counter wc: 0 .. weighting_end
   int write_count_w = 0;   // the write counter wi: 0 .. 2N
+  // The tail's smoothing taps: acc_all holds tail_history zero words before the 2N lane sums, so
+  // word s's tap k is acc_all[2k] once the register has shifted s words (accel_tail.cpp).
+  int tail_history = 0;
   // e * w_t: the exact product, and the bits the update format drops from it (kTrunc).
   int product_w = 0, product_shift = 0;
   hls::accel::Widths interface_widths;  // for the port widths (hls/accel_interface.hpp)

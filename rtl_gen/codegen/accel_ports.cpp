@@ -40,7 +40,8 @@ void header_and_ports(const Layout& l, Module& m) {
               std::to_string(l.G) + " trajectories in flight per lane, " + std::to_string(l.groups) + " group(s); clock " +
               clock.str() + " ns."),
       comment("Module latencies: seed " + std::to_string(d.seed) + ", noise " + std::to_string(d.noise) + ", rollout " +
-              std::to_string(d.rollout) + ", weight " + std::to_string(d.weight) + ", tail " + std::to_string(d.tail) + "."),
+              std::to_string(d.rollout) + ", weight " + std::to_string(d.weight) + ", tail " + std::to_string(d.tail) +
+              ", tail_word " + std::to_string(d.tail_word) + "."),
       comment("Formats: pos " + f.pos.str() + ", yaw " + f.yaw.str() + " (turns), vel " + f.vel.str() + ", control " +
               f.control.str() + ", noise " + f.noise.str() + ", cost " + f.cost.str() + ", weight " + f.weight.str() +
               ", weight_sum " + f.weight_sum.str() + ", update " + f.update.str() + ", health " +

@@ -139,13 +139,21 @@ Section lane_sum_tree(const Layout& l) {
     S = add(std::move(S), ref(lane_prefix(p) + "S"));
     acc = add(std::move(acc), index(ref(lane_prefix(p) + "acc"), ref("b")));
   }
-  // Lane sums: exact, so one registered adder stage of all lanes gives the kernel's bits.
+  // Lane sums: exact, so one registered adder stage of all lanes gives the kernel's bits. They
+  // sit behind tail_history zero words and shift one word per word the tail is fed.
+  const int h = l.tail_history, chain = h + 2 * l.N;
+  std::vector<Stmt> load = {assign(ref("S_all"), S),
+                            for_("b", number(0), each_bank(l), next_bank(), {assign(index(ref("acc_all"), add(ref("b"), number(h))), acc)})};
+  if (h > 0)
+    load.push_back(for_("b", number(0), lt(ref("b"), number(h)), next_bank(), {assign(index(ref("acc_all"), ref("b")), dec(l.update_w, 0))}));
+  const std::vector<Stmt> shift = {
+      for_("b", number(0), lt(ref("b"), number(chain - 1)), next_bank(), {assign(index(ref("acc_all"), ref("b")), index(ref("acc_all"), add(ref("b"), number(1))))}),
+      assign(index(ref("acc_all"), chain - 1), dec(l.update_w, 0))};
   Section s = {
       reg("S_all", bits(l.weight_sum_w)).with_mark(sum_mark(l, "S_all", l.K)),
-      reg("acc_all", bits(l.update_w), {2 * l.N}),
-      always_ff("ap_clk", {block({if_(eq(ref("state"), ref("S_TREE")),
-                                      {assign(ref("S_all"), S),
-                                       for_("b", number(0), each_bank(l), next_bank(), {assign(index(ref("acc_all"), ref("b")), acc)})})})}),
+      reg("acc_all", bits(l.update_w), {chain}),
+      always_ff("ap_clk", {block({if_(eq(ref("state"), ref("S_TREE")), load,
+                                      {if_(ref("word_feed"), shift)})})}),
       blank(),
   };
   for (Item& i : s) i.stage = 4;

@@ -38,15 +38,16 @@ vast::Module top_module(const accel::Layout& l, const accel::Modules& modules, s
 // the loops start (la0 = loops_start, + 1), the loops (the rollout outputs' counter ends the
 // phase; the rest of the load overlaps them), weighting (the last e's MAC, and the readers' sum
 // when there are two), the lane sum (1),
-// the tail (its latency + the capture), the writes.
+// the tail (its latency + the capture), the words (the feed register, the word module's latency,
+// 2N words) and the two held writes.
 void count_cycles(const accel::Layout& l, AcceleratorBuild& b) {
   const long long roll = static_cast<long long>(l.groups) * l.G * l.N;
   if (l.loops_start + l.loop_delay + roll <= 4LL * l.N)
     throw std::logic_error("accelerator: the rollout phase would end before the load");
   b.cycles = 1 + (l.loops_start + 1) + (l.loop_delay + roll) + (l.weighting_end + 1) + 1 + (l.depths.tail + 1) +
-             2LL * l.N;
+             (1 + l.depths.tail_word + 2LL * l.N) + 2;
   b.cycles_formula =
-      "1 + (la0 + 1) + (L_seed + L_noise + L_rollout + ceil(K/(P G)) G N) + (K/(P R) + L_weight + [R = 2] + 1) + 1 + (L_tail + 1) + 2N,"
+      "1 + (la0 + 1) + (L_seed + L_noise + L_rollout + ceil(K/(P G)) G N) + (K/(P R) + L_weight + [R = 2] + 1) + 1 + (L_tail + 1) + (1 + L_tail_word + 2N) + 2,"
       " la0 = max(0, 4 - L_seed - L_noise), R = 2 readers per lane when K/P is even";
 }
 
@@ -77,11 +78,15 @@ AcceleratorBuild build_accelerator(const hls::KernelParams& kp, double period_ns
     if (e.build.name == "weight") b.depths.weight = e.build.schedule.latency;
     modules[e.build.name] = &e.emitted.module;
   }
-  b.tail.build = build_datapath("tail", kp, period_ns);
-  b.tail.emitted = emit_verilog(b.tail.build.graph, b.tail.build.schedule,
-                                {"tail", "stage 4's tail: 1/S, normalise, moving average, clamp, shift, health"});
-  modules["tail"] = &b.tail.emitted.module;
-  b.depths.tail = b.tail.build.schedule.latency;
+  const auto stage4 = [&](EmittedDatapath& e, const char* name, const char* what) {
+    e.build = build_datapath(name, kp, period_ns);
+    e.emitted = emit_verilog(e.build.graph, e.build.schedule, {name, what});
+    modules[name] = &e.emitted.module;
+    return e.build.schedule.latency;
+  };
+  b.depths.tail = stage4(b.tail, "tail", "stage 4's tail: 1/S and health, once per transaction");
+  b.depths.tail_word = stage4(b.tail_word, "tail_word",
+                              "stage 4's update of one word: normalise its taps, moving average, clamp (2N words streamed)");
   b.model = predict_latency(kp.K, kp.N, kp.P, b.depths);
 
   const accel::Layout l = accel::make_layout(kp, period_ns, b.depths, b.model.G, b.model.groups);
@@ -98,8 +103,11 @@ AcceleratorBuild emit_accelerator(const hls::KernelParams& kp, const std::filesy
   AcceleratorBuild b = build_accelerator(kp, period_ns, suffix);
   std::filesystem::create_directories(out_dir);
   write_datapaths(b.datapaths, out_dir, period_ns);
-  write_if_changed(out_dir / "tail.v", b.tail.emitted.verilog);
-  write_if_changed(out_dir / "tail_ports.h", emit_verilator_ports(b.tail.build.graph, b.tail.build.schedule, "tail"));
+  for (const EmittedDatapath* e : {&b.tail, &b.tail_word}) {
+    const std::string& name = e->build.name;
+    write_if_changed(out_dir / (name + ".v"), e->emitted.verilog);
+    write_if_changed(out_dir / (name + "_ports.h"), emit_verilator_ports(e->build.graph, e->build.schedule, name));
+  }
   write_if_changed(out_dir / "mppi_accel.v", b.verilog);
   write_if_changed(out_dir / b.info_name, b.info_header);
   return b;

@@ -19,8 +19,9 @@ namespace mppi::rtl {
 
 struct AcceleratorBuild {
   std::vector<EmittedDatapath> datapaths;  // seed, noise, rollout, weight (emit_datapaths order)
-  EmittedDatapath tail;                    // trace_tail
-  ModuleDepths depths;                     // their latencies (tail: the traced one)
+  EmittedDatapath tail;                    // trace_tail: 1/S and health, once per transaction
+  EmittedDatapath tail_word;               // trace_tail_word: one word of the update, streamed
+  ModuleDepths depths;                     // their latencies
   LatencyModel model;                      // predict_latency with these depths (ACCELERATOR.md)
   long long cycles = 0;                    // ap_start -> ap_done of the emitted module, exactly
   std::string cycles_formula;              // how `cycles` is made up
@@ -37,7 +38,7 @@ struct AcceleratorBuild {
 // interface and phases are ACCELERATOR.md's.
 AcceleratorBuild build_accelerator(const hls::KernelParams& kp, double period_ns, const std::string& suffix = "");
 
-// build_accelerator, then writes the datapath modules (write_datapaths), tail.v, tail_ports.h,
+// build_accelerator, then writes the datapath modules (write_datapaths), tail.v, tail_word.v, their _ports.h,
 // mppi_accel.v and the info header into out_dir, each only when changed.
 AcceleratorBuild emit_accelerator(const hls::KernelParams& kp, const std::filesystem::path& out_dir, double period_ns,
                                   const std::string& suffix = "");

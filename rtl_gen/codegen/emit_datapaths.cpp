@@ -23,7 +23,8 @@ Graph trace(const std::string& name, const hls::KernelParams& kp) {
   if (name == "rollout") return trace_rollout(kp);
   if (name == "weight") return trace_weight(kp);
   if (name == "seed") return trace_seed(kp);
-  if (name == "tail") return trace_tail(kp);  // not in datapath_names(): the top level emits it
+  if (name == "tail") return trace_tail(kp);  // not in datapath_names(): the top level emits them
+  if (name == "tail_word") return trace_tail_word(kp);
   throw std::invalid_argument("unknown datapath '" + name + "'");
 }
 

@@ -10,7 +10,8 @@ namespace mppi::rtl {
 
 struct ModuleDepths {
   int seed = 0, noise = 0, rollout = 0, weight = 0;
-  int tail = 0;  // stage 4's tail (reciprocal, normalise, smoothing, clamp): trace_tail's latency
+  int tail = 0;       // stage 4's tail, 1/S and health: trace_tail's latency
+  int tail_word = 0;  // stage 4's per-word update (normalise, smoothing, clamp): trace_tail_word's
 };
 
 struct LatencyModel {

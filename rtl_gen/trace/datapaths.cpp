@@ -79,22 +79,33 @@ Graph trace_seed(const hls::KernelParams&) {
 }
 
 Graph trace_tail(const hls::KernelParams& kp) {
-  const hls::KernelFormats& f = kp.fmt;
-  const int N = kp.N;
   Graph g;
   {
     TraceScope trace(g);
     NameScope scope(g, "tail");
-    std::vector<Sym> acc, u;
-    for (int i = 0; i < 2 * N; ++i) acc.push_back(input("acc_" + std::to_string(i), f.update));
-    const Sym S = input("S", f.weight_sum);
-    for (int i = 0; i < 2 * N; ++i) u.push_back(input("u_" + std::to_string(i), f.control));
-    const std::vector<Sym> u_new = hls::updated_sequence(kp, acc, S, u);
-    for (int i = 0; i < 2 * N; ++i)
-      output("u_next_" + std::to_string(i), u_new[static_cast<std::size_t>(hls::shifted_index(i, N))]);
-    output("u0_steer", u_new[0]);
-    output("u0_accel", u_new[1]);
+    const Sym S = input("S", kp.fmt.weight_sum);
+    output("reciprocal", hls::tail_reciprocal(kp, S));
     output("health", hls::health(kp, S));
+  }
+  return g;
+}
+
+Graph trace_tail_word(const hls::KernelParams& kp) {
+  const hls::KernelFormats& f = kp.fmt;
+  Graph g;
+  {
+    TraceScope trace(g);
+    NameScope scope(g, "tail_word");
+    const Sym reciprocal = input("reciprocal", hls::reciprocal_format(f));
+    std::vector<Sym> taps;
+    for (int k = 0; k < hls::smoothing_taps(kp); ++k) taps.push_back(input("tap_" + std::to_string(k), f.update));
+    // Without smoothing updated_word reads no 1/count: any value stands in, and no port is made.
+    const bool smoothing = kp.smoothing != hls::KernelSmoothing::kNone;
+    const Sym count_reciprocal = smoothing ? input("count_reciprocal", hls::smoothing_reciprocal_format(kp)) : reciprocal;
+    const Sym u = input("u", f.control);
+    const Sym lo = input("lo", f.control);
+    const Sym hi = input("hi", f.control);
+    output("u_next", hls::updated_word(kp, taps, reciprocal, count_reciprocal, u, lo, hi));
   }
   return g;
 }

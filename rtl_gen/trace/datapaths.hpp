@@ -32,15 +32,21 @@ Graph trace_weight(const hls::KernelParams& kp);
 //   out: state (u32.0)
 Graph trace_seed(const hls::KernelParams& kp);
 
-// Stage 4's tail, after the exact sums (hls/kernel.cpp): the reciprocal 1/S, the 2N normalise
-// multiplies, the moving average, the clamped update and the shift, and health. Names "tail.*".
-// Runs once per transaction in the top level (rtl_gen/ACCELERATOR.md).
-//   in:  acc_0 .. acc_{2N-1} (update)       the summed e w_t, steer/accel interleaved
-//        S (weight_sum)                      the summed weights
-//        u_0 .. u_{2N-1} (control)           the input sequence, interleaved
-//   out: u_next_0 .. u_next_{2N-1} (control) the updated sequence shifted by one step
-//        u0_steer, u0_accel (control)        the control to apply now
+// Stage 4's tail, after the exact sums (hls/kernel.cpp), in two modules the top level runs in
+// turn (rtl_gen/ACCELERATOR.md, phase 5). Names "tail.*" and "tail_word.*".
+// trace_tail, once per transaction:
+//   in:  S (weight_sum)                      the summed weights
+//   out: reciprocal (reciprocal_format)      1/S (hls::tail_reciprocal)
 //        health (health_format)
+// trace_tail_word, one word of the updated sequence per input (hls::updated_word), the 2N words
+// streamed through it one per cycle: W normalise multiplies of the word's smoothing taps, their
+// sum times 1/count, the add and the clamp.
+//   in:  reciprocal                          1/S, from trace_tail
+//        tap_0 .. tap_{W-1} (update)         the word's smoothing taps (hls::smoothing_taps)
+//        count_reciprocal                    hls::smoothing_reciprocal of its step (only with smoothing)
+//        u, lo, hi (control)                 the input word and its clamp limits
+//   out: u_next (control)                    the updated word
 Graph trace_tail(const hls::KernelParams& kp);
+Graph trace_tail_word(const hls::KernelParams& kp);
 
 }  // namespace mppi::rtl

@@ -12,6 +12,10 @@
 #include "rtl_gen/ir/ir.hpp"
 #include "rtl_gen/trace/trace_scope.hpp"
 
+namespace mppi::hls {
+struct KernelParams;
+}
+
 namespace mppi::rtl {
 
 // A traced value: a node of a graph, with its format. Default-constructed: no node yet (so
@@ -84,5 +88,6 @@ Sym divide(const Sym& a, const Sym& b, Format out, Format operands);
 Sym fmix32(Sym h);
 Sym xorshift32(Sym& s);
 Sym turns_difference(const Sym& a, const Sym& b, Format yaw_fmt);
+Sym normalise(const hls::KernelParams& kp, const Sym& weighted_sum, const Sym& reciprocal);
 
 }  // namespace mppi::rtl

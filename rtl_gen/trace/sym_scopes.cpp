@@ -2,6 +2,7 @@
 #include "hls/math_functions.hpp"
 #include "hls/noise_datapath.hpp"
 #include "hls/rollout_datapath.hpp"
+#include "hls/update_datapath.hpp"
 #include "rtl_gen/trace/sym.hpp"
 
 namespace mppi::rtl {
@@ -46,6 +47,11 @@ Sym xorshift32(Sym& s) {
 Sym turns_difference(const Sym& a, const Sym& b, Format yaw_fmt) {
   NameScope scope(graph_of(a), "turns_difference");
   return hls::turns_difference<Sym>(a, b, yaw_fmt);
+}
+
+Sym normalise(const hls::KernelParams& kp, const Sym& weighted_sum, const Sym& reciprocal) {
+  NameScope scope(graph_of(weighted_sum), "normalise");
+  return hls::normalise<Sym>(kp, weighted_sum, reciprocal);
 }
 
 }  // namespace mppi::rtl

@@ -16,7 +16,7 @@ OUT="$work/rtl" BUILD_DIR="$build" "$src/ci/coverage.sh" "$work/shard0/coverage_
   > "$work/coverage.txt"
 cat "$work/coverage.txt"
 [ -s "$work/rtl/coverage.info" ] && [ -s "$work/rtl/html/index.html" ] || fail "no lcov info or HTML report"
-for m in mppi_accel noise rollout weight seed tail; do
+for m in mppi_accel noise rollout weight seed tail tail_word; do
   grep -q "^| $m | [0-9.]*% " "$work/rtl/coverage.md" || fail "no line coverage for module $m"
 done
 grep -q "^| \*\*all\*\* | [0-9.]*% ([0-9]*/[0-9]*) | [0-9.]*% .* | [0-9.]*% " "$work/rtl/coverage.md" ||
