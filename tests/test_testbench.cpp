@@ -336,4 +336,24 @@ TEST(Testbench, StartIdleMixPerTest) {
   EXPECT_EQ(c.gaps, std::vector<unsigned>(5, 3u));
   EXPECT_FALSE(c.x_seed.has_value());
   EXPECT_EQ(c.reset_cycles, 4u);
+  EXPECT_FALSE(c.power_up_ones);
+}
+
+// The power-up corner: about one test in three (by name) starts with every register 1 and a
+// one-cycle reset instead of an X seed; never when --seed fixes the X seed.
+TEST(Testbench, StartIdleMixPowersUpAllOnesInSomeTests) {
+  tb::RegressionOptions o;
+  int ones = 0;
+  for (int i = 0; i < 60; ++i) {
+    const tb::TestSetup s = tb::test_setup(o, "track" + std::to_string(i % 12) + "_start" + std::to_string(i), 5);
+    if (!s.power_up_ones) continue;
+    ++ones;
+    EXPECT_EQ(s.reset_cycles, 1u);
+    EXPECT_FALSE(s.x_seed.has_value());
+    EXPECT_EQ(s.describe().rfind("power-up all ones, reset 1, ", 0), 0u) << s.describe();
+  }
+  EXPECT_GE(ones, 10);
+  EXPECT_LE(ones, 30);
+  o.x_seed = 7;
+  for (int i = 0; i < 60; ++i) EXPECT_FALSE(tb::test_setup(o, "t" + std::to_string(i), 5).power_up_ones);
 }

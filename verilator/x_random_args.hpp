@@ -12,4 +12,7 @@ inline std::vector<std::string> x_random_args(std::uint64_t seed) {
   return {"+verilator+seed+" + std::to_string(seed), "+verilator+rand+reset+2"};
 }
 
+// Every initial value 1 instead (the power-up corner of the regression's start mix).
+inline std::vector<std::string> x_ones_args() { return {"+verilator+rand+reset+1"}; }
+
 }  // namespace mppi::vl

@@ -79,7 +79,8 @@ void print_header(const RegressionOptions& o, const vl::AccelInfo& info, std::si
   if (o.x_seed) out << ", X seed " << *o.x_seed;
   if (o.start_mix)
     out << ", start/idle mix " << o.mix_seed << " (per test: gaps 0, 1, 2.." << o.max_gap << ", reset 1..16, "
-        << (o.x_seed ? "" : "an X seed, ") << "shown with a failure)";
+        << (o.x_seed ? "" : "an X seed or, one test in three, every register 1 at power-up and a 1-cycle reset, ")
+        << "shown with a failure)";
   out << "\n" << std::flush;
 }
 

@@ -44,7 +44,10 @@ class FileTest final : public uvm::Test {
     setup = test_setup(o_, name(), n);
     reset_cycles = setup.reset_cycles;
     std::vector<std::string> args;
-    if (setup.x_seed) args = vl::x_random_args(*setup.x_seed);
+    if (setup.power_up_ones)
+      args = vl::x_ones_args();
+    else if (setup.x_seed)
+      args = vl::x_random_args(*setup.x_seed);
     model_ = vl::load_accel_model(vl::accel_plugin_path(design_), args);
     if (trace_) {
       vl::TraceOptions t{o_.trace_depth, std::nullopt};

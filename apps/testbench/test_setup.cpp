@@ -27,6 +27,11 @@ TestSetup test_setup(const RegressionOptions& o, const std::string& test, std::s
   // Verilator's seed is a 31-bit positive number; 0 would mean "no randomisation".
   const std::uint64_t x = 1 + rng() % 0x7FFFFFFEULL;
   if (!s.x_seed) s.x_seed = x;
+  if (!o.x_seed && fnv1a(test + "#power-up ones") % 3 == 0) {
+    s.power_up_ones = true;
+    s.x_seed.reset();
+    s.reset_cycles = 1;
+  }
   const unsigned max_gap = std::max(2u, o.max_gap);
   for (std::size_t i = 0; i < transactions; ++i) {
     const std::size_t k = i % 5;
@@ -43,7 +48,7 @@ std::string TestSetup::describe() const {
     (g == 0 ? zero : g == 1 ? one : more)++;
     top = std::max(top, g);
   }
-  std::string d = x_seed ? "x seed " + std::to_string(*x_seed) : std::string("no x seed");
+  std::string d = power_up_ones ? std::string("power-up all ones") : x_seed ? "x seed " + std::to_string(*x_seed) : std::string("no x seed");
   d += ", reset " + std::to_string(reset_cycles) + ", gaps 0 x" + std::to_string(zero) + ", 1 x" + std::to_string(one);
   if (more) d += ", 2.." + std::to_string(top) + " x" + std::to_string(more);
   return d;

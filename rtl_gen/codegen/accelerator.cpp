@@ -5,7 +5,6 @@
 
 #include "common/atomic_file.hpp"
 #include "rtl_gen/codegen/accel_layout.hpp"
-#include "rtl_gen/codegen/verilator_ports.hpp"
 
 namespace mppi::rtl {
 namespace {
@@ -102,12 +101,10 @@ AcceleratorBuild emit_accelerator(const hls::KernelParams& kp, const std::filesy
                                   const std::string& suffix) {
   AcceleratorBuild b = build_accelerator(kp, period_ns, suffix);
   std::filesystem::create_directories(out_dir);
-  write_datapaths(b.datapaths, out_dir, period_ns);
-  for (const EmittedDatapath* e : {&b.tail, &b.tail_word}) {
-    const std::string& name = e->build.name;
-    write_if_changed(out_dir / (name + ".v"), e->emitted.verilog);
-    write_if_changed(out_dir / (name + "_ports.h"), emit_verilator_ports(e->build.graph, e->build.schedule, name));
-  }
+  std::vector<EmittedDatapath> all = b.datapaths;  // and stage 4's two, in schedule.json too
+  all.push_back(b.tail);
+  all.push_back(b.tail_word);
+  write_datapaths(all, out_dir, period_ns);
   write_if_changed(out_dir / "mppi_accel.v", b.verilog);
   write_if_changed(out_dir / b.info_name, b.info_header);
   return b;
