@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "hls/kernel_params.hpp"
@@ -50,12 +51,9 @@ T normalise(const KernelParams& kp, const T& weighted_sum, const T& reciprocal) 
 // Tap k of word s (steer_t, accel_t interleaved) is word s + 2 (k - before) of the sequence, 0
 // outside it: a zero adds nothing to an exact sum, so every word has the same W-tap datapath and
 // the RTL streams the words through one copy of it (rtl_gen/ACCELERATOR.md, phase 5).
-inline int smoothing_taps(const KernelParams& kp) {
-  return kp.smoothing == KernelSmoothing::kNone ? 1 : kp.smoothing_window;
-}
-inline int smoothing_before(const KernelParams& kp) {
-  return kp.smoothing == KernelSmoothing::kNone ? 0 : kp.smoothing_window / 2;
-}
+inline bool smoothed(const KernelParams& kp) { return kp.smoothing != KernelSmoothing::kNone; }
+inline int smoothing_taps(const KernelParams& kp) { return smoothed(kp) ? kp.smoothing_window : 1; }
+inline int smoothing_before(const KernelParams& kp) { return smoothed(kp) ? kp.smoothing_window / 2 : 0; }
 // The number of taps of step t inside [0, N-1].
 inline int smoothing_count(const KernelParams& kp, int t) {
   const int before = smoothing_before(kp), after = smoothing_taps(kp) - 1 - before;
@@ -91,14 +89,14 @@ T tail_reciprocal(const KernelParams& kp, const T& S) {
 }
 
 // One word of the updated sequence: u + the smoothed du over its taps (du = tap x 1/S), clamped
-// to [lo, hi]. count_reciprocal is smoothing_reciprocal of its step (unused without smoothing).
+// to [lo, hi]. count_reciprocal is smoothing_reciprocal of its step, given exactly when smoothed(kp).
 template <class T>
-T updated_word(const KernelParams& kp, const std::vector<T>& taps, const T& reciprocal, const T& count_reciprocal,
+T updated_word(const KernelParams& kp, const std::vector<T>& taps, const T& reciprocal, const std::optional<T>& count_reciprocal,
                const T& u, const T& lo, const T& hi) {
   const KernelFormats& f = kp.fmt;
   T sum = normalise(kp, taps[0], reciprocal);
   for (std::size_t k = 1; k < taps.size(); ++k) sum = add(sum, normalise(kp, taps[k], reciprocal), f.update);
-  const T du = kp.smoothing == KernelSmoothing::kNone ? sum : mul(sum, count_reciprocal, f.update);
+  const T du = count_reciprocal ? mul(sum, *count_reciprocal, f.update) : sum;
   return clamp(add(u, du, f.control), lo, hi);
 }
 
@@ -123,7 +121,8 @@ std::vector<T> updated_sequence(const KernelParams& kp, const std::vector<T>& ac
       taps.push_back(i >= 0 && i < words ? acc[static_cast<std::size_t>(i)] : zero);
     }
     const double limit = word_limit(kp, s);
-    u_new.push_back(updated_word(kp, taps, reciprocal, smoothing_reciprocal<T>(kp, s / 2), u[static_cast<std::size_t>(s)],
+    const std::optional<T> count_reciprocal = smoothed(kp) ? std::optional<T>(smoothing_reciprocal<T>(kp, s / 2)) : std::nullopt;
+    u_new.push_back(updated_word(kp, taps, reciprocal, count_reciprocal, u[static_cast<std::size_t>(s)],
                                  num<T>(-limit, c), num<T>(limit, c)));
   }
   return u_new;

@@ -295,8 +295,10 @@ TEST(Mutation, ProtocolKindsOnThePaperDesign) {
   EXPECT_EQ(mutated(s, "rollout.v:signedness:rollout_lt_n22:unsigned"),
             "wire rollout_lt_n22 = {rollout_resize_n20} < {rollout_const_n18};  // stage 0, lt, u1.0");
   EXPECT_EQ(mutated(s, "mppi_accel.v:width:input:step_r:narrow"), "step_r <= step[30:0];");
-  EXPECT_EQ(mutated(s, "mppi_accel.v:width:accumulator:S_all:narrow"), "S_all <= 21'(l0_S + l1_S + l2_S + l3_S);");
-  EXPECT_EQ(mutated(s, "mppi_accel.v:width:accumulator:l0_S_0:narrow"), "l0_S_0 <= 18'(l0_S_0 + {15'd0, l0_e_0});");
+  EXPECT_EQ(mutated(s, "mppi_accel.v:width:accumulator:S_all:narrow"),
+            "if (state == S_TREE) S_all <= 21'(l0_S + l1_S + l2_S + l3_S);");
+  EXPECT_EQ(mutated(s, "mppi_accel.v:width:accumulator:l0_S_0:narrow"),
+            "else if (l0_e_valid_0) l0_S_0 <= 18'(l0_S_0 + {15'd0, l0_e_0});");
   EXPECT_EQ(find(s, "mppi_accel.v:width:accumulator:l0_acc_0:"), nullptr) << "the weighted noise sums never overflow";
   EXPECT_EQ(find(s, "noise.v:corner:noise_neg2_ln_lt_n25:"), nullptr) << "a clamp's boundary: the same either way";
   EXPECT_EQ(mutated(s, "seed.v:corner:seed_le_n93:boundary"),

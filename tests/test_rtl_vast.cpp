@@ -312,6 +312,8 @@ TEST(Vast, PrintsItems) {
   using namespace vast;
   Item mem = reg("nmem", bits(18), {32, 128});
   EXPECT_EQ(text(mem), "  reg [17:0] nmem [0:31][0:127];\n");
+  EXPECT_EQ(text(reg("bram", bits(32), {64}).with_attribute("ram_style = \"block\"")),
+            "  (* ram_style = \"block\" *)\n  reg [31:0] bram [0:63];\n");
   Item w = wire("p", bits(40), binary(signed_(ref("e")), "*", signed_(ref("n"))));
   w.is_signed = true;
   EXPECT_EQ(text(std::move(w).with_comment("product")), "  wire signed [39:0] p = $signed(e) * $signed(n);  // product\n");

@@ -78,7 +78,7 @@ void print_header(const RegressionOptions& o, const vl::AccelInfo& info, std::si
   out << ", " << o.jobs << " job(s)";
   if (o.x_seed) out << ", X seed " << *o.x_seed;
   if (o.start_mix)
-    out << ", start/idle mix " << o.mix_seed << " (per test: gaps 0, 1, 2.." << o.max_gap << ", reset 1..16, "
+    out << ", start/idle mix " << o.mix_seed << " (per test: gaps 0, 1, 2.." << o.max_gap << ", reset 1 cycle in half the tests, 1..16 in the rest, "
         << (o.x_seed ? "" : "an X seed or, one test in three, every register 1 at power-up and a 1-cycle reset, ")
         << "shown with a failure)";
   out << "\n" << std::flush;

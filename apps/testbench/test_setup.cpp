@@ -24,6 +24,10 @@ TestSetup test_setup(const RegressionOptions& o, const std::string& test, std::s
   }
   std::mt19937_64 rng(fnv1a(test) ^ (o.mix_seed * 0x9E3779B97F4A7C15ULL));
   s.reset_cycles = 1 + static_cast<unsigned>(rng() % 16);
+  // Half the tests get the one-cycle reset: a longer one settles the state before any register
+  // that lacks a reset samples it, and hides the fault (a valid register loaded from the
+  // powered-up state, e.g. lc_valid <= loading, fires only when the state powers up in S_LOAD).
+  if (fnv1a(test + "#one-cycle reset") % 2 == 0) s.reset_cycles = 1;
   // Verilator's seed is a 31-bit positive number; 0 would mean "no randomisation".
   const std::uint64_t x = 1 + rng() % 0x7FFFFFFEULL;
   if (!s.x_seed) s.x_seed = x;

@@ -33,6 +33,7 @@ Section phase_fsm(const Layout& l) {
                                                       assign(ref("health"), ref("tail_health")),
                                                       assign(ref("weight_sum"), ref("S_all")), assign(ref("word_feed"), bit(true))});
   const Stmt feed = if_(ref("word_feed"), {assign(ti, add(ti, word(1))), if_(eq(ti, word(2 * l.N - 1)), {assign(ref("word_feed"), bit(false))})});
+  const Stmt sent = assign(ref("tail_sent"), bit(true));
   const Expr next = ref("word_u_next");
   const Stmt take = if_(ref("word_out_valid"),
                         {assign(tw, add(tw, word(1))), if_(eq(tw, word(0)), {assign(ref("u0_steer"), next)}),
@@ -54,7 +55,7 @@ Section phase_fsm(const Layout& l) {
              3),
        phase("S_TREE", {block({assign(ref("tail_sent"), bit(false)), assign(ti, word(0)), assign(tw, word(0)), assign(wi, dec(wi_w, 0)),
                                assign(ref("word_feed"), bit(false)), go("S_TAIL")})}, 4),
-       phase("S_TAIL", {assign(ref("tail_sent"), bit(true)), reciprocal, feed, take}, 4),
+       phase("S_TAIL", {l.tail_delay == 0 ? sent : if_(tail_start(l), {sent}), reciprocal, feed, take}, 4),
        phase("S_WRITE", {assign(wi, add(wi, dec(wi_w, 1))), if_(eq(wi, dec(wi_w, static_cast<u128>(2 * l.N - 1))), {go("S_DONE")})}, 4),
        phase(nullptr, {go("S_IDLE").with_comment("S_DONE: ap_done for one cycle")}, 4)});
   return {always_ff("ap_clk", {block({if_(ref("ap_rst"), reset, {block({std::move(Stmt(phases)).with_mark(mark("fsm", "state"))})})})})

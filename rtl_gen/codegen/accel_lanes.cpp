@@ -99,14 +99,15 @@ Section lane_memories(const Layout& l, int lane) {
     return l.readers == 1 ? enable : land(std::move(enable), eq(index(ref(counter), 0), bit(reader == 1)));
   };
   // One noise memory per step t and reader, {accel, steer} per word: each has one write port
-  // (enabled in its step) and one registered read (the weighting's nq), so Yosys maps it to
-  // LUTRAM or block RAM instead of flip-flops and a read multiplexer per bank.
+  // (enabled in its step) and one registered read (the weighting's nq), so it maps to a block
+  // RAM with nq as its output latch. Block RAM is asked for: for K/(P R) words Yosys picks LUTRAM,
+  // 6,464 LUTs at paper P = 4 (7% of the design).
   Section s = {valid_wire(p + "noise_write", land(ref("rl_valid"), r("noise_valid"))).with_stage(1)};
   std::vector<Stmt> writes;
   for (int reader = 0; reader < l.readers; ++reader)
     for (int t = 0; t < l.N; ++t) {
       const std::string mem = noise_memory(l, lane, t, reader);
-      s.push_back(reg(mem, bits(2 * l.noise_w), {l.reader_depth}).with_stage(1));
+      s.push_back(reg(mem, bits(2 * l.noise_w), {l.reader_depth}).with_stage(1).with_attribute("ram_style = \"block\""));
       const Expr step_t = eq(ref("rl_t"), dec(l.step_w, static_cast<u128>(t)));
       writes.push_back(Stmt(if_(in_reader(land(r("noise_write"), step_t), "rl_i", reader),
                                 {assign(index(ref(mem), address("rl_i")), concat({r("w_accel"), r("w_steer")}))}))

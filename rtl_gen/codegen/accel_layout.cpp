@@ -57,6 +57,10 @@ Layout make_layout(const hls::KernelParams& kp, double period_ns, const ModuleDe
   l.weight_count_w = bits_for(l.weighting_end);
   l.write_count_w = bits_for(2 * N);
   l.tail_history = 2 * hls::smoothing_before(kp);
+  l.tail_chain = 2 * hls::smoothing_taps(kp) - 1;
+  for (int terms = l.P * l.readers; l.lane_word_stages == 0 || terms > 1; terms = (terms + 3) / 4) ++l.lane_word_stages;
+  l.tail_fill = l.tail_chain - l.tail_history + l.lane_word_stages + 1;  // + the readers' out registers
+  l.tail_delay = std::max(0, l.tail_fill - (depths.tail + 1));
   // e * w exact (e unsigned, so one zero bit on top), then truncated to the update format as
   // mul(e, w, f.update) does (kTrunc; it cannot saturate: KernelParams::validate).
   l.product_w = l.weight_w + 1 + l.noise_w;

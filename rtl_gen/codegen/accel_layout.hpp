@@ -49,9 +49,13 @@ struct Layout {
   int lane_address_w = 0;  // a reader's memory address: 0 .. K/(P R) - 1
   int weight_count_w = 0;  // the weighting counter wc: 0 .. weighting_end
   int write_count_w = 0;   // the write counter wi: 0 .. 2N
-  // The tail's smoothing taps: acc_all holds tail_history zero words before the 2N lane sums, so
-  // word s's tap k is acc_all[2k] once the register has shifted s words (accel_tail.cpp).
-  int tail_history = 0;
+  // The tail's smoothing taps (accel_tail.cpp): word s's tap k is acc_all[2k] once s words are
+  // fed. acc_all (tail_chain words) is the end of one shift chain: the readers' sums, read out
+  // one bank per cycle into registers, through lane_word_stages registered adder levels (of up
+  // to 4 terms each) that add all readers' words; it starts with zeros, so tail_history zero words sit before
+  // word 0 (the steps before the first). tail_fill shifts bring word 0 to tap tail_history; the
+  // tail's in_valid waits tail_delay cycles when they take longer than 1/S (L_tail + 1).
+  int tail_history = 0, tail_chain = 0, lane_word_stages = 0, tail_fill = 0, tail_delay = 0;
   // e * w_t: the exact product, and the bits the update format drops from it (kTrunc).
   int product_w = 0, product_shift = 0;
   hls::accel::Widths interface_widths;  // for the port widths (hls/accel_interface.hpp)
@@ -78,6 +82,8 @@ Section running_minimum(const Layout& l);
 Section weighting_counters(const Layout& l);
 Section lane_weighting(const Layout& l, int lane, const Modules& modules, std::size_t& lint_waivers);
 Section lane_sum_tree(const Layout& l);
+// The tail module's one in_valid: the first S_TAIL cycle, or tail_delay fill shifts into it.
+vast::Expr tail_start(const Layout& l);
 Section tail_and_writes(const Layout& l, const Modules& modules);
 Section phase_fsm(const Layout& l);
 Section waveform_view(const Layout& l, std::size_t& lint_waivers);

@@ -1,8 +1,8 @@
 // Stage 4's tail (ACCELERATOR.md, phase 5): 1/S by the traced tail module, once; then the 2N words
 // of the updated sequence streamed through the traced tail_word module (hls::updated_word), one
-// word per cycle, and the ap_memory writes of the shifted sequence as the words come out. A word's smoothing taps are fixed taps of the lane sums'
-// shift register (lane_sum_tree: acc_all, shifted one word per fed word, zeros around the
-// sequence), so no wide multiplexer picks them.
+// word per cycle, and the ap_memory writes of the shifted sequence as the words come out. A
+// word's smoothing taps are fixed taps of the lane sums' shift chain (lane_sum_tree: acc_all,
+// shifted one word per fed word, zeros around the sequence), so no wide multiplexer picks them.
 #include "hls/update_datapath.hpp"
 #include "rtl_gen/codegen/accel_layout.hpp"
 
@@ -31,19 +31,26 @@ Expr count_reciprocal(const Layout& l, const Expr& step) {
   return e;
 }
 
-// The clamp limit of word ti: steer for even ti, accel for odd (hls::word_limit), `sign` -1 or +1.
+// The clamp limit of word ti by its parity (hls::word_limit), `sign` -1 or +1.
 Expr word_limit(const Layout& l, const Expr& odd, double sign) {
-  const hls::Format c = l.kp->fmt.control;
-  return ternary(odd, raw_literal(l.control_w, hls::from_double(sign * l.kp->accel_max, c).raw),
-                 raw_literal(l.control_w, hls::from_double(sign * l.kp->steer_max, c).raw));
+  const auto limit = [&](int parity) {
+    return raw_literal(l.control_w, hls::from_double(sign * hls::word_limit(*l.kp, parity), l.kp->fmt.control).raw);
+  };
+  return ternary(odd, limit(1), limit(0));
 }
 
 }  // namespace
 
+Expr tail_start(const Layout& l) {
+  Expr e = land(eq(ref("state"), ref("S_TAIL")), unary("!", ref("tail_sent")));
+  if (l.tail_delay == 0) return e;
+  return land(std::move(e), binary(ref("fill"), ">=", dec(hls::accel::bits_for(l.tail_fill), static_cast<u128>(l.tail_delay))));
+}
+
 Section tail_and_writes(const Layout& l, const Modules& modules) {
   const hls::KernelParams& kp = *l.kp;
   const int taps = hls::smoothing_taps(kp);
-  const bool smoothing = kp.smoothing != hls::KernelSmoothing::kNone;
+  const bool smoothing = hls::smoothed(kp);
   const Expr ti = ref("ti");
   const Expr odd = index(ti, 0);
   const Expr step = l.u_address_w > 1 ? slice(ti, l.u_address_w - 1, 1) : dec(1, 0);
@@ -54,7 +61,7 @@ Section tail_and_writes(const Layout& l, const Modules& modules) {
   s.push_back(instance_of(module_named(modules, "tail"), "u_tail",
                           {{"clk", ref("ap_clk")},
                            {"rst", ref("ap_rst")},
-                           {"in_valid", land(eq(ref("state"), ref("S_TAIL")), unary("!", ref("tail_sent"))).with_mark(mark("valid", "u_tail.in_valid"))},
+                           {"in_valid", tail_start(l).with_mark(mark("valid", "u_tail.in_valid"))},
                            {"S", ref("S_all")},
                            {"out_valid", ref("tail_out_valid")},
                            {"reciprocal", ref("tail_reciprocal")},
@@ -70,7 +77,7 @@ Section tail_and_writes(const Layout& l, const Modules& modules) {
   std::vector<Stmt> feed = {assign(ref("word_in_valid"), ternary(ref("ap_rst"), bit(false), ref("word_feed"))),
                             assign(ref("word_u"), index(ref("u_rf"), ti)), assign(ref("word_lo"), word_limit(l, odd, -1.0)),
                             assign(ref("word_hi"), word_limit(l, odd, 1.0))};
-  const int chain = l.tail_history + 2 * l.N;
+  const int chain = l.tail_chain;
   for (int k = 0; k < taps; ++k)
     feed.push_back(assign(index(ref("word_tap"), k), 2 * k < chain ? index(ref("acc_all"), 2 * k) : dec(l.update_w, 0)));
   if (smoothing) feed.push_back(assign(ref("word_count_reciprocal"), count_reciprocal(l, step)));

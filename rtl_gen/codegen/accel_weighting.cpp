@@ -1,8 +1,10 @@
 // The weighting pass (ACCELERATOR.md, phase 4): each lane's R readers re-read their trajectories'
 // costs (at wc) and noise rows (at nr, L_weight cycles later), a weight module per reader makes
-// e_k, and exact MACs accumulate e_k w_t^(k) per bank and e_k into S; then the lane-sum tree adds
-// the lanes' sums. Exact sums make the order free (update_datapath.hpp), so two readers halve the
-// pass without changing a bit.
+// e_k, and exact MACs accumulate e_k w_t^(k) per bank and e_k into S; the lanes' S are added in
+// S_TREE, and in the tail the accumulators are read out bank by bank into one adder tree. Exact
+// sums make the order free (update_datapath.hpp), so two readers halve the pass without changing
+// a bit.
+#include <algorithm>
 #include <string>
 
 #include "rtl_gen/codegen/accel_layout.hpp"
@@ -78,16 +80,19 @@ Section reader_weighting(const Reader& r, const Modules& modules, std::size_t& l
   s.push_back(always_ff("ap_clk", std::move(reads)));
   for (int bank = 0; bank < 2 * l.N; ++bank)
     for (Item& i : bank_product(r, bank, lint_waivers)) s.push_back(std::move(i));
-  std::vector<Stmt> mac = {assign(r("S"), add(r("S"), zero_extended(r("e"), l.weight_w, l.weight_sum_w)))};
+  const Stmt sum = if_(binary(ref("state"), "!=", ref("S_WEIGHT")),
+                       {assign(r("S"), dec(l.weight_sum_w, 0).with_mark(mark("constant", r.name("S") + ":reset")))},
+                       {if_(r("e_valid"), {assign(r("S"), add(r("S"), zero_extended(r("e"), l.weight_w, l.weight_sum_w)))})});
+  s.push_back(always_ff("ap_clk", {block({sum})}));
+  // The sums: MACs in the weighting; read out bank by bank in the tail (lane_sum_tree), cleared
+  // in the rollout (every transaction passes it before its weighting; power-up values too).
+  std::vector<Stmt> mac;
   for (int bank = 0; bank < 2 * l.N; ++bank)
     mac.push_back(assign(index(r("acc"), bank), add(index(r("acc"), bank), ref(product_name(r, bank) + "_u"))));
-  const Stmt clear = if_(
-      binary(ref("state"), "!=", ref("S_WEIGHT")),
-      {assign(r("S"), dec(l.weight_sum_w, 0).with_mark(mark("constant", r.name("S") + ":reset"))),
-       for_("b", number(0), each_bank(l), next_bank(),
-            {assign(index(r("acc"), ref("b")), dec(l.update_w, 0).with_mark(mark("constant", r.name("acc") + ":reset")))})},
-      {if_(r("e_valid"), std::move(mac))});
-  s.push_back(always_ff("ap_clk", {block({clear})}));
+  const Stmt clear = for_("b", number(0), each_bank(l), next_bank(),
+                          {assign(index(r("acc"), ref("b")), dec(l.update_w, 0).with_mark(mark("constant", r.name("acc") + ":reset")))});
+  s.push_back(always_ff("ap_clk", {block({if_(eq(ref("state"), ref("S_ROLL")), {clear},
+                                              {if_(land(eq(ref("state"), ref("S_WEIGHT")), r("e_valid")), std::move(mac))})})}));
   return s;
 }
 
@@ -114,8 +119,8 @@ Section weighting_counters(const Layout& l) {
 }
 
 // A lane's weighting: R readers, each a weight module with exact MACs over its trajectories;
-// with two, a registered sum of theirs (l<p>_S, l<p>_acc) one cycle after the last MAC, which
-// the lane-sum tree reads.
+// with two, a registered sum of their S (l<p>_S) one cycle after the last MAC, which S_TREE
+// reads.
 Section lane_weighting(const Layout& l, int lane, const Modules& modules, std::size_t& lint_waivers) {
   Section s;
   for (int reader = 0; reader < l.readers; ++reader)
@@ -124,38 +129,83 @@ Section lane_weighting(const Layout& l, int lane, const Modules& modules, std::s
     const std::string p = lane_prefix(lane);
     const Reader r0{l, lane, 0}, r1{l, lane, 1};
     s.push_back(reg(p + "S", bits(l.weight_sum_w)).with_mark(sum_mark(l, p + "S", l.K / l.P)));
-    s.push_back(reg(p + "acc", bits(l.update_w), {2 * l.N}));
-    s.push_back(always_ff("ap_clk", {assign(ref(p + "S"), add(r0("S"), r1("S"))),
-                                     for_("b", number(0), each_bank(l), next_bank(),
-                                          {assign(index(ref(p + "acc"), ref("b")), add(index(r0("acc"), ref("b")), index(r1("acc"), ref("b"))))})}));
+    s.push_back(always_ff("ap_clk", {assign(ref(p + "S"), add(r0("S"), r1("S")))}));
   }
   for (Item& i : s) i.stage = 3;
   return s;
 }
 
-Section lane_sum_tree(const Layout& l) {
-  Expr S = ref("l0_S"), acc = index(ref("l0_acc"), ref("b"));
-  for (int p = 1; p < l.P; ++p) {
-    S = add(std::move(S), ref(lane_prefix(p) + "S"));
-    acc = add(std::move(acc), index(ref(lane_prefix(p) + "acc"), ref("b")));
+// Registered adder levels of up to 4 terms (lw<level>_<group>), the last one lane_word; each
+// cleared in S_TREE and shifted with the chain.
+Section lane_word_adders(const Layout& l, std::vector<Expr> terms) {
+  Section s;
+  std::vector<Stmt> clear, shift;
+  for (int level = 0; level < l.lane_word_stages; ++level) {
+    std::vector<Expr> sums;
+    for (std::size_t g = 0; g < terms.size(); g += 4) {
+      Expr e = terms[g];
+      for (std::size_t k = g + 1; k < std::min(terms.size(), g + 4); ++k) e = add(std::move(e), terms[k]);
+      const bool last = level + 1 == l.lane_word_stages;
+      const std::string name = last ? "lane_word" : "lw" + std::to_string(level) + "_" + std::to_string(g / 4);
+      s.push_back(reg(name, bits(l.update_w)));
+      clear.push_back(assign(ref(name), dec(l.update_w, 0)));
+      shift.push_back(assign(ref(name), std::move(e)));
+      sums.push_back(ref(name));
+    }
+    terms = std::move(sums);
   }
-  // Lane sums: exact, so one registered adder stage of all lanes gives the kernel's bits. They
-  // sit behind tail_history zero words and shift one word per word the tail is fed.
-  const int h = l.tail_history, chain = h + 2 * l.N;
-  std::vector<Stmt> load = {assign(ref("S_all"), S),
-                            for_("b", number(0), each_bank(l), next_bank(), {assign(index(ref("acc_all"), add(ref("b"), number(h))), acc)})};
-  if (h > 0)
-    load.push_back(for_("b", number(0), lt(ref("b"), number(h)), next_bank(), {assign(index(ref("acc_all"), ref("b")), dec(l.update_w, 0))}));
-  const std::vector<Stmt> shift = {
-      for_("b", number(0), lt(ref("b"), number(chain - 1)), next_bank(), {assign(index(ref("acc_all"), ref("b")), index(ref("acc_all"), add(ref("b"), number(1))))}),
-      assign(index(ref("acc_all"), chain - 1), dec(l.update_w, 0))};
+  s.push_back(always_ff("ap_clk", {block({if_(eq(ref("state"), ref("S_TREE")), clear, {if_(ref("lane_shift"), shift)})})}));
+  return s;
+}
+
+// Each reader's bank `bank` (zero past the last) into its out register, the lane-word adders'
+// terms: one multiplexer per output bit, where shifting the accumulators out would take one per
+// accumulator bit.
+Section accumulator_read_out(const Layout& l, std::vector<Expr>& outs) {
+  const int bank_w = hls::accel::bits_for(2 * l.N);
+  const Expr in_range = lt(ref("bank"), dec(bank_w, 2ULL * l.N));
+  std::vector<Stmt> clear = {assign(ref("bank"), dec(bank_w, 0))};
+  std::vector<Stmt> read = {if_(in_range, {assign(ref("bank"), add(ref("bank"), dec(bank_w, 1)))})};
+  Section s = {reg("bank", bits(bank_w)).with_comment("the accumulator bank read out next")};
+  for (int p = 0; p < l.P; ++p)
+    for (int r = 0; r < l.readers; ++r) {
+      const std::string acc = reader_name(l, lane_prefix(p) + "acc", r), out = reader_name(l, lane_prefix(p) + "acc_out", r);
+      s.push_back(reg(out, bits(l.update_w)));
+      clear.push_back(assign(ref(out), dec(l.update_w, 0)));
+      read.push_back(assign(ref(out), ternary(in_range, index(ref(acc), low_bits(ref("bank"), bank_w, l.u_address_w)), dec(l.update_w, 0))));
+      outs.push_back(ref(out));
+    }
+  s.push_back(always_ff("ap_clk", {block({if_(eq(ref("state"), ref("S_TREE")), clear, {if_(ref("lane_shift"), read)})})}));
+  return s;
+}
+
+Section lane_sum_tree(const Layout& l) {
+  Expr S = ref("l0_S");  // a lane's S: its reader's, or the registered sum of its two readers'
+  for (int p = 1; p < l.P; ++p) S = add(std::move(S), ref(lane_prefix(p) + "S"));
+  // The words: the readers' sums are read out bank by bank (lane_shift: tail_fill shifts in
+  // S_TAIL, then one per word fed), the lane-word adders add them (exact, so the order is free),
+  // and acc_all takes them in at its top, from zeros: the tail's taps read it (accel_tail.cpp).
+  const int chain = l.tail_chain, fill_w = hls::accel::bits_for(l.tail_fill);
+  const Expr filling = land(eq(ref("state"), ref("S_TAIL")), binary(ref("fill"), "!=", dec(fill_w, static_cast<u128>(l.tail_fill))));
   Section s = {
       reg("S_all", bits(l.weight_sum_w)).with_mark(sum_mark(l, "S_all", l.K)),
-      reg("acc_all", bits(l.update_w), {chain}),
-      always_ff("ap_clk", {block({if_(eq(ref("state"), ref("S_TREE")), load,
-                                      {if_(ref("word_feed"), shift)})})}),
-      blank(),
+      always_ff("ap_clk", {block({if_(eq(ref("state"), ref("S_TREE")), {assign(ref("S_all"), S)})})}),
+      reg("fill", bits(fill_w)).with_comment("the shifts before word 0 is at its taps"),
+      valid_wire("lane_shift", binary(filling, "||", ref("word_feed"))),
   };
+  std::vector<Expr> outs;
+  for (Item& i : accumulator_read_out(l, outs)) s.push_back(std::move(i));
+  for (Item& i : lane_word_adders(l, std::move(outs))) s.push_back(std::move(i));
+  const std::vector<Stmt> shift = {
+      for_("b", number(0), lt(ref("b"), number(chain - 1)), next_bank(), {assign(index(ref("acc_all"), ref("b")), index(ref("acc_all"), add(ref("b"), number(1))))}),
+      assign(index(ref("acc_all"), chain - 1), ref("lane_word"))};
+  s.push_back(reg("acc_all", bits(l.update_w), {chain}));
+  s.push_back(always_ff(
+      "ap_clk",
+      {block({if_(eq(ref("state"), ref("S_TREE")),
+                  {assign(ref("fill"), dec(fill_w, 0)), for_("b", number(0), lt(ref("b"), number(chain)), next_bank(), {assign(index(ref("acc_all"), ref("b")), dec(l.update_w, 0))})},
+                  {if_(filling, {assign(ref("fill"), add(ref("fill"), dec(fill_w, 1)))}), if_(ref("lane_shift"), shift)})})}));
+  s.push_back(blank());
   for (Item& i : s) i.stage = 4;
   return s;
 }

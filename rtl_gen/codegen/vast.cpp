@@ -417,6 +417,7 @@ void print_item_text(const Item& it, int indent, std::string& out) {
       out += "\n";
       return;
     case ItemKind::kDecl: {
+      if (!it.attribute.empty()) out += pad + "(* " + it.attribute + " *)\n";
       out += pad + (it.net == NetKind::kWire ? "wire " : "reg ") + (it.is_signed ? "signed " : "") + range_text(it.range);
       for (std::size_t i = 0; i < it.decls.size(); ++i) {
         const Declarator& d = it.decls[i];

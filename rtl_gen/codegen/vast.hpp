@@ -221,6 +221,7 @@ struct Item {
   std::vector<LocalparamEntry> params;
   int stage = 0;  // the kernel stage it serves (0: none)
   Mark mark;
+  std::string attribute;  // a declaration's `(* attribute *)`, printed on the line before it
 
   Item&& with_stage(int s) && {
     stage = s;
@@ -232,6 +233,10 @@ struct Item {
   }
   Item&& with_comment(std::string c) && {
     comment = std::move(c);
+    return std::move(*this);
+  }
+  Item&& with_attribute(std::string a) && {
+    attribute = std::move(a);
     return std::move(*this);
   }
 };

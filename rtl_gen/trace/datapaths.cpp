@@ -1,5 +1,6 @@
 #include "rtl_gen/trace/datapaths.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -99,9 +100,9 @@ Graph trace_tail_word(const hls::KernelParams& kp) {
     const Sym reciprocal = input("reciprocal", hls::reciprocal_format(f));
     std::vector<Sym> taps;
     for (int k = 0; k < hls::smoothing_taps(kp); ++k) taps.push_back(input("tap_" + std::to_string(k), f.update));
-    // Without smoothing updated_word reads no 1/count: any value stands in, and no port is made.
-    const bool smoothing = kp.smoothing != hls::KernelSmoothing::kNone;
-    const Sym count_reciprocal = smoothing ? input("count_reciprocal", hls::smoothing_reciprocal_format(kp)) : reciprocal;
+    // Without smoothing updated_word reads no 1/count, and no port is made.
+    const std::optional<Sym> count_reciprocal =
+        hls::smoothed(kp) ? std::optional<Sym>(input("count_reciprocal", hls::smoothing_reciprocal_format(kp))) : std::nullopt;
     const Sym u = input("u", f.control);
     const Sym lo = input("lo", f.control);
     const Sym hi = input("hi", f.control);
