@@ -16,6 +16,7 @@ void register_regress(CLI::App& app) {
     std::string shard = "0/1";
     std::uint64_t seed = 0;
     std::string random_profile = "paper";
+    std::vector<std::string> random_sets;
     bool no_mix = false;
   };
   auto o = std::make_shared<Opts>();
@@ -40,6 +41,7 @@ void register_regress(CLI::App& app) {
   cmd->add_option("--random-seed", o->r.random_seed, "seed of the first generated test")->capture_default_str();
   cmd->add_option("--random-profile", o->random_profile, "parameters of generated tests when --tests none")
       ->capture_default_str();
+  cmd->add_option("--random-set", o->random_sets, "override a parameter of the generated tests, key=value (repeatable), e.g. --random-set smoothing_window=25");
   cmd->add_option("--shard", o->shard, "run only shard I of N (file i goes to shard i mod N)")->capture_default_str();
   cmd->add_option("--transactions", o->r.transactions, "per file, 0 = all")->capture_default_str();
   cmd->add_option("--jobs,-j", o->r.jobs, "worker threads, each with its own model")->capture_default_str();
@@ -79,6 +81,8 @@ void register_regress(CLI::App& app) {
     parse_shard(o->shard, o->r.shard, o->r.shards);
     if (gap->count() || o->no_mix) o->r.start_mix = false;
     o->r.random_params = profile(o->random_profile);
+    for (const auto& set : o->random_sets) apply_override(o->r.random_params, set);
+    o->r.random_params.validate();
     if (seed->count()) o->r.x_seed = o->seed;
     const tb::RegressionSummary s = tb::run_regression(o->r, std::cout);
     if (!s.pass) throw std::runtime_error("regress: " + std::to_string(s.failed) + " of " + std::to_string(s.transactions) +

@@ -1,7 +1,14 @@
 // The latency model of the designed top level: the phases add up, G covers the loop depths,
-// more lanes give fewer cycles, and a bad lane count is rejected.
+// more lanes give fewer cycles, a bad lane count is rejected, and a long smoothing window's fill
+// delays the tail in the emitted count.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+#include <tuple>
+
+#include "hls/kernel_params.hpp"
+#include "rtl_gen/codegen/accelerator.hpp"
 #include "rtl_gen/schedule/latency_model.hpp"
 
 using namespace mppi::rtl;
@@ -39,4 +46,31 @@ TEST(LatencyModel, LanesScaleAndDepthLimitsUtilisation) {
 TEST(LatencyModel, ShortSeedAndNoiseDelayTheLoopsUntilTheFirstWords) {
   const ModuleDepths d{1, 2, 22, 12, 18};
   EXPECT_EQ(predict_latency(512, 16, 4, d).load, 2 + 1);
+}
+
+// The lane sums' fill (rtl_gen/ACCELERATOR.md, phase 5: 2W - 2 floor(W/2) + ceil(log4(P R))
+// shifts) hides behind 1/S at W = 10; at W = 25 it is longer, and the tail's in_valid waits for
+// it: the emitted count has max(L_tail + 1, L_fill), and nothing else moves. (A regression of
+// such a design, W = 25 at ci: mppi regress --random-set smoothing_window=25, bit-exact.)
+TEST(LatencyModel, ALongSmoothingWindowDelaysTheTailByTheLaneSumsFill) {
+  mppi::hls::KernelParams kp;
+  kp.K = 64;
+  kp.N = 8;
+  kp.P = 2;  // K / P even: two readers per lane, P R = 4 terms, one adder level
+  kp.fmt = mppi::hls::make_formats({});
+  const auto fill = [](int W) { return 2 * W - 2 * (W / 2) + 1; };
+  const auto rest = [&](int W) {
+    kp.smoothing_window = W;
+    kp.validate();
+    const AcceleratorBuild b = build_accelerator(kp, 5.0);
+    return std::make_tuple(b.cycles - std::max<long long>(b.depths.tail + 1, fill(W)) - b.depths.tail_word, b.depths.tail,
+                           b.verilog.find("fill >= ") != std::string::npos);
+  };
+  const auto [rest10, tail10, waits10] = rest(10);
+  const auto [rest25, tail25, waits25] = rest(25);
+  EXPECT_LE(fill(10), tail10 + 1);
+  EXPECT_GT(fill(25), tail25 + 1);
+  EXPECT_FALSE(waits10);
+  EXPECT_TRUE(waits25) << "the tail's in_valid waits for the fill";
+  EXPECT_EQ(rest25, rest10);
 }
