@@ -99,8 +99,8 @@ Section lane_memories(const Layout& l, int lane) {
     return l.readers == 1 ? enable : land(std::move(enable), eq(index(ref(counter), 0), bit(reader == 1)));
   };
   // One noise memory per step t and reader, {accel, steer} per word: each has one write port
-  // (enabled in its step) and one registered read (the weighting's nq), so it maps to a block
-  // RAM with nq as its output latch. Block RAM is asked for: for K/(P R) words Yosys picks LUTRAM,
+  // (enabled in its step) and one registered read (the weighting's nq_ram), so it maps to a block
+  // RAM with nq_ram as its read latch. Block RAM is asked for: for K/(P R) words Yosys picks LUTRAM,
   // 6,464 LUTs at paper P = 4 (7% of the design).
   Section s = {valid_wire(p + "noise_write", land(ref("rl_valid"), r("noise_valid"))).with_stage(1)};
   std::vector<Stmt> writes;

@@ -28,6 +28,7 @@ Layout make_layout(const hls::KernelParams& kp, double period_ns, const ModuleDe
   // u_t (2t + 3) and xref_t (4t + 5), so loops_start + L_seed + L_noise >= 4 and G >= 4 suffice.
   l.loops_start = loops_start(depths);
   if (G < 4) throw std::logic_error("accelerator: G < 4 would read a reference step before its load");
+  if (depths.weight < 1) throw std::logic_error("accelerator: the noise row's read is issued L_weight - 1 cycles after its cost's");
 
   l.pos_w = f.pos.w;
   l.yaw_w = f.yaw.w;

@@ -1,5 +1,5 @@
 // The weighting pass (ACCELERATOR.md, phase 4): each lane's R readers re-read their trajectories'
-// costs (at wc) and noise rows (at nr, L_weight cycles later), a weight module per reader makes
+// costs (at wc) and noise rows (at nr, L_weight - 1 cycles later, through two registers), a weight module per reader makes
 // e_k, and exact MACs accumulate e_k w_t^(k) per bank and e_k into S; the lanes' S are added in
 // S_TREE, and in the tail the accumulators are read out bank by bank into one adder tree. Exact
 // sums make the order free (update_datapath.hpp), so two readers halve the pass without changing
@@ -65,6 +65,7 @@ Section reader_weighting(const Reader& r, const Modules& modules, std::size_t& l
   const Layout& l = r.l;
   Section s = {
       reg(r.name("cq"), bits(l.cost_w)),
+      reg(r.name("nq_ram"), bits(2 * l.noise_w), {l.N}),
       reg(r.name("nq"), bits(2 * l.noise_w), {l.N}),
       valid_wire(r.name("e_valid")),
       wire(r.name("e"), bits(l.weight_w)),
@@ -76,8 +77,16 @@ Section reader_weighting(const Reader& r, const Modules& modules, std::size_t& l
   };
   std::vector<Stmt> reads = {
       if_(ref("wc_issue"), {assign(r("cq"), index(r("cmem"), low_bits(ref("wc"), l.weight_count_w, l.lane_address_w)))})};
-  for (int t = 0; t < l.N; ++t) reads.push_back(assign(index(r("nq"), t), index(ref(noise_memory(l, r.lane, t, r.index)), ref("nr"))));
+  // The noise row in two registers: the block RAM's read latch (nq_ram) and its output register
+  // (nq), so the product and the MAC start from a register, not from the RAM's clock-to-out
+  // (7.06 ns in Yosys' STA with one; the read is issued a cycle earlier: weighting_counters).
+  std::vector<Stmt> output;
+  for (int t = 0; t < l.N; ++t) {
+    reads.push_back(assign(index(r("nq_ram"), t), index(ref(noise_memory(l, r.lane, t, r.index)), ref("nr"))));
+    output.push_back(assign(index(r("nq"), t), index(r("nq_ram"), t)));
+  }
   s.push_back(always_ff("ap_clk", std::move(reads)));
+  s.push_back(always_ff("ap_clk", std::move(output)));
   for (int bank = 0; bank < 2 * l.N; ++bank)
     for (Item& i : bank_product(r, bank, lint_waivers)) s.push_back(std::move(i));
   const Stmt sum = if_(binary(ref("state"), "!=", ref("S_WEIGHT")),
@@ -101,11 +110,11 @@ Section reader_weighting(const Reader& r, const Modules& modules, std::size_t& l
 Section weighting_counters(const Layout& l) {
   const int wc_w = l.weight_count_w;
   const Stmt row = if_(binary(ref("state"), "!=", ref("S_WEIGHT")), {assign(ref("nr"), dec(l.lane_address_w, 0))},
-                       {if_(binary(ref("wc"), ">=", dec(wc_w, static_cast<u128>(l.depths.weight)).with_mark(mark("offset", "nr"))),
+                       {if_(binary(ref("wc"), ">=", dec(wc_w, static_cast<u128>(l.depths.weight - 1)).with_mark(mark("offset", "nr"))),
                             {assign(ref("nr"), add(ref("nr"), dec(l.lane_address_w, 1)))})});
   Section s = {
-      comment("Weighting: costs read at wc, the noise row L_weight cycles later (nr), so that both meet"),
-      comment("the weight module's e; exact MACs per lane, then the lanes' sums added (S_TREE)."),
+      comment("Weighting: costs read at wc, the noise row L_weight - 1 cycles later (nr; two registers), so"),
+      comment("that both meet the weight module's e; exact MACs per reader, their S added in S_TREE."),
       reg("wc", bits(wc_w)),
       reg("nr", bits(l.lane_address_w)),
       reg("rd_valid").with_mark(mark("valid", "rd_valid")),
