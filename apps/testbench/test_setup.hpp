@@ -27,8 +27,8 @@ struct TestSetup {
 
 // With o.start_mix: each test's transactions get a shuffled mix of back to back (gap 0: ap_start
 // held high across ap_ready and ap_done, which ap_ctrl_hs allows), gap 1 and random gaps of 2 to
-// o.max_gap cycles, in about 2 : 1 : 2; the reset lasts one cycle in half the tests (by name), 1 to 16 in the others; the X seed is random
-// unless o.x_seed fixes it; and one test in three (by its name) powers up with every register 1
+// o.max_gap cycles, in about 2 : 1 : 2; the reset lasts one cycle in half the tests (by name),
+// 1 to 16 in the others; the X seed is random unless o.x_seed fixes it; and one test in three (by its name) powers up with every register 1
 // and a one-cycle reset instead (power_up_ones; not when o.x_seed is given). Without: every gap
 // o.gap, 4 reset cycles, X seed o.x_seed.
 TestSetup test_setup(const RegressionOptions& o, const std::string& test, std::size_t transactions);

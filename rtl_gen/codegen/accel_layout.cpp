@@ -62,6 +62,7 @@ Layout make_layout(const hls::KernelParams& kp, double period_ns, const ModuleDe
   for (int terms = l.P * l.readers; l.lane_word_stages == 0 || terms > 1; terms = (terms + 3) / 4) ++l.lane_word_stages;
   l.tail_fill = l.tail_chain - l.tail_history + l.lane_word_stages + 1;  // + the readers' out registers
   l.tail_delay = std::max(0, l.tail_fill - (depths.tail + 1));
+  l.tail_fill_w = bits_for(l.tail_fill);
   // e * w exact (e unsigned, so one zero bit on top), then truncated to the update format as
   // mul(e, w, f.update) does (kTrunc; it cannot saturate: KernelParams::validate).
   l.product_w = l.weight_w + 1 + l.noise_w;

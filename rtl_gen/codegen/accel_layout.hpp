@@ -56,6 +56,7 @@ struct Layout {
   // word 0 (the steps before the first). tail_fill shifts bring word 0 to tap tail_history; the
   // tail's in_valid waits tail_delay cycles when they take longer than 1/S (L_tail + 1).
   int tail_history = 0, tail_chain = 0, lane_word_stages = 0, tail_fill = 0, tail_delay = 0;
+  int tail_fill_w = 0;  // the fill counter's width: 0 .. tail_fill
   // e * w_t: the exact product, and the bits the update format drops from it (kTrunc).
   int product_w = 0, product_shift = 0;
   hls::accel::Widths interface_widths;  // for the port widths (hls/accel_interface.hpp)

@@ -44,7 +44,7 @@ Expr word_limit(const Layout& l, const Expr& odd, double sign) {
 Expr tail_start(const Layout& l) {
   Expr e = land(eq(ref("state"), ref("S_TAIL")), unary("!", ref("tail_sent")));
   if (l.tail_delay == 0) return e;
-  return land(std::move(e), binary(ref("fill"), ">=", dec(hls::accel::bits_for(l.tail_fill), static_cast<u128>(l.tail_delay))));
+  return land(std::move(e), binary(ref("fill"), ">=", dec(l.tail_fill_w, static_cast<u128>(l.tail_delay))));
 }
 
 Section tail_and_writes(const Layout& l, const Modules& modules) {
@@ -77,9 +77,7 @@ Section tail_and_writes(const Layout& l, const Modules& modules) {
   std::vector<Stmt> feed = {assign(ref("word_in_valid"), ternary(ref("ap_rst"), bit(false), ref("word_feed"))),
                             assign(ref("word_u"), index(ref("u_rf"), ti)), assign(ref("word_lo"), word_limit(l, odd, -1.0)),
                             assign(ref("word_hi"), word_limit(l, odd, 1.0))};
-  const int chain = l.tail_chain;
-  for (int k = 0; k < taps; ++k)
-    feed.push_back(assign(index(ref("word_tap"), k), 2 * k < chain ? index(ref("acc_all"), 2 * k) : dec(l.update_w, 0)));
+  for (int k = 0; k < taps; ++k) feed.push_back(assign(index(ref("word_tap"), k), index(ref("acc_all"), 2 * k)));  // 2k < tail_chain
   if (smoothing) feed.push_back(assign(ref("word_count_reciprocal"), count_reciprocal(l, step)));
   s.push_back(always_ff("ap_clk", {block(std::move(feed))}));
 

@@ -194,7 +194,7 @@ Section lane_sum_tree(const Layout& l) {
   // The words: the readers' sums are read out bank by bank (lane_shift: tail_fill shifts in
   // S_TAIL, then one per word fed), the lane-word adders add them (exact, so the order is free),
   // and acc_all takes them in at its top, from zeros: the tail's taps read it (accel_tail.cpp).
-  const int chain = l.tail_chain, fill_w = hls::accel::bits_for(l.tail_fill);
+  const int chain = l.tail_chain, fill_w = l.tail_fill_w;
   const Expr filling = land(eq(ref("state"), ref("S_TAIL")), binary(ref("fill"), "!=", dec(fill_w, static_cast<u128>(l.tail_fill))));
   Section s = {
       reg("S_all", bits(l.weight_sum_w)).with_mark(sum_mark(l, "S_all", l.K)),

@@ -36,9 +36,9 @@ vast::Module top_module(const accel::Layout& l, const accel::Modules& modules, s
 // (from the emitted FSM; the testbench measures it): idle -> load (1), the load's cycles before
 // the loops start (la0 = loops_start, + 1), the loops (the rollout outputs' counter ends the
 // phase; the rest of the load overlaps them), weighting (the last e's MAC, and the readers' sum
-// when there are two), the lane sum (1),
-// the tail (its latency + the capture, or the lane sums' fill when longer), the words (the feed register, the word module's latency,
-// 2N words) and the two held writes.
+// when there are two), the lane sum (1), the tail (its latency + the capture, or the lane sums'
+// fill when longer), the words (the feed register, the word module's latency, 2N words) and the
+// two held writes.
 void count_cycles(const accel::Layout& l, AcceleratorBuild& b) {
   const long long roll = static_cast<long long>(l.groups) * l.G * l.N;
   if (l.loops_start + l.loop_delay + roll <= 4LL * l.N)
