@@ -14,6 +14,7 @@ add_library(mppi_rtl_gen
   passes/rewrite.cpp
   passes/pass_fold.cpp
   passes/pass_simplify.cpp
+  passes/pass_ranges.cpp
   passes/pass_cse.cpp
   passes/pass_dce.cpp
   passes/pass_strength.cpp
@@ -26,6 +27,7 @@ add_library(mppi_rtl_gen
   schedule/schedule_dump.cpp
   schedule/latency_model.cpp
   ir/bit_demand.cpp
+  ir/value_ranges.cpp
   codegen/vast.cpp
   codegen/verilog_text.cpp
   codegen/verilog_emitter.cpp

@@ -22,6 +22,7 @@ mppi_test(test_kernel SOURCES test_kernel.cpp LIBS mppi_csim mppi_vectors)
 mppi_test(test_fixed SOURCES test_fixed.cpp LIBS mppi_hls)
 mppi_test(test_math_functions SOURCES test_math_functions.cpp LIBS mppi_hls)
 mppi_test(test_rtl_ir SOURCES test_rtl_ir.cpp LIBS mppi_rtl_gen)
+mppi_test(test_rtl_value_ranges SOURCES test_rtl_value_ranges.cpp LIBS mppi_rtl_gen)
 
 # uvm_lite on the tiny DUT: the correct design (BUG 0) and its broken variants in one library,
 # sharing one Verilator runtime.

@@ -285,7 +285,7 @@ TEST(Mutation, ProtocolKindsOnThePaperDesign) {
             "default: state <= ap_start ? S_LOAD : S_IDLE;  // S_DONE: ap_done for one cycle");
   EXPECT_EQ(mutated(s, "mppi_accel.v:reset:restart:jmin_any:dropped"), "if (state == S_LOAD) jmin_any <= jmin_any;");
   EXPECT_EQ(mutated(s, "mppi_accel.v:reset:reset:start_d:dropped"),
-            "always @(posedge ap_clk) start_d <= {start_d[110:1], roll_start};");
+            "always @(posedge ap_clk) start_d <= {start_d[91:1], roll_start};");
   EXPECT_EQ(mutated(s, "tail.v:reset:valid_d:reset:dropped"), "if (rst) valid_d <= valid_d;");
   EXPECT_EQ(find(s, "mppi_accel.v:reset:reset:sl_j:dropped"), nullptr) << "sl_j is cleared again at each start";
   EXPECT_NE(find(s, "mppi_accel.v:reset:restart:sl_j:dropped"), nullptr);
@@ -300,7 +300,7 @@ TEST(Mutation, ProtocolKindsOnThePaperDesign) {
   EXPECT_EQ(mutated(s, "mppi_accel.v:width:accumulator:l0_S_0:narrow"),
             "else if (l0_e_valid_0) l0_S_0 <= 18'(l0_S_0 + {15'd0, l0_e_0});");
   EXPECT_EQ(find(s, "mppi_accel.v:width:accumulator:l0_acc_0:"), nullptr) << "the weighted noise sums never overflow";
-  EXPECT_EQ(find(s, "noise.v:corner:noise_neg2_ln_lt_n25:"), nullptr) << "a clamp's boundary: the same either way";
+  EXPECT_EQ(find(s, "rollout.v:corner:rollout_lt_n22:"), nullptr) << "a clamp's boundary (the steering limit): the same either way";
   EXPECT_EQ(mutated(s, "seed.v:corner:seed_le_n93:boundary"),
             "wire seed_le_n93 = seed_fmix32_1_xor_n90 < seed_const_n92;  // stage 11, le, u1.0");
 }

@@ -78,6 +78,7 @@ void check_case(const Case& c) {
   const std::vector<std::pair<std::string, std::function<rtl::PassStats(rtl::Graph&)>>> passes = {
       {"fold_constants", rtl::fold_constants},
       {"simplify", rtl::simplify},
+      {"value_ranges", rtl::apply_value_ranges},
       {"cse", rtl::eliminate_common_subexpressions},
       {"dce", rtl::eliminate_dead_nodes},
       {"strength_reduction", [](rtl::Graph& g) { return rtl::reduce_constant_multiplies(g); }},

@@ -14,6 +14,7 @@ std::vector<PassStats> run_default_pipeline(Graph& g, const PipelineOptions& opt
   const std::vector<std::function<PassStats(Graph&)>> passes = {
       fold_constants,
       simplify,
+      apply_value_ranges,
       eliminate_common_subexpressions,
       [&opt](Graph& h) { return reduce_constant_multiplies(h, opt.strength); },
       eliminate_dead_nodes,

@@ -37,6 +37,11 @@ PassStats eliminate_dead_nodes(Graph& g);
 // product's. `max_adders` is the most adders (and negations) that replace one multiplier: two,
 // a guess at the break-even against a DSP multiplier at these widths, to be revisited with
 // the scheduler's delay model.
+// From each node's value range (rtl_gen/ir/value_ranges.hpp): a saturating resize that cannot
+// saturate becomes a wrapping one (its comparators and multiplexer go), a comparison the ranges
+// decide becomes a constant (and fold/simplify then drop the select it drove).
+PassStats apply_value_ranges(Graph& g);
+
 struct StrengthOptions {
   int max_adders = 2;
 };
@@ -47,7 +52,7 @@ struct PipelineOptions {
   int max_rounds = 8;
   bool verify = true;  // Graph::verify after every pass
 };
-// fold, simplify, CSE, strength reduction, DCE, repeated until a round changes nothing. Returns
+// fold, simplify, value ranges, CSE, strength reduction, DCE, repeated until a round changes nothing. Returns
 // every pass run, in order.
 std::vector<PassStats> run_default_pipeline(Graph& g, const PipelineOptions& opt = {});
 
