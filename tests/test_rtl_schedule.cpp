@@ -241,12 +241,13 @@ TEST(RtlSchedule, SplitResizeIsExact) {
 TEST(RtlSchedule, RegistersAndChaining) {
   rtl::Graph g = two_multiplies();
   const rtl::Schedule s = rtl::schedule(g, {5.0, {}});
-  // Each multiply ends its stage in the DSP's register; the second one's operand (the first
-  // product's resize, wiring) comes out of that register late but in time, and so does the
-  // output's resize of the second product: three stages. Registers: both products (in the
-  // DSPs), z, the result.
-  EXPECT_EQ(s.latency, 3);
-  EXPECT_EQ(s.register_bits, 2 * g.node(find_op(g, rtl::Op::kMul, 0)).fmt.w + 18 + 18);
+  // Each multiply ends its stage in the DSP's register; the second one reads the first product
+  // (through its resize, wiring) one register later, not straight from the first DSP (Yosys
+  // would cascade the two), and the output's resize of the second product comes out of its
+  // register in time: four stages. Registers: the first product for two cycles and the second
+  // for one (36 bits each), and 36 bits of z and the result.
+  EXPECT_EQ(s.latency, 4);
+  EXPECT_EQ(s.register_bits, 3 * g.node(find_op(g, rtl::Op::kMul, 0)).fmt.w + 18 + 18);
   EXPECT_TRUE(rtl::check_schedule(g, 5.0).empty()) << joined(rtl::check_schedule(g, 5.0));
   EXPECT_DOUBLE_EQ(s.arrival_ns, 0.303 + s.critical_ns + 0.404);
   EXPECT_NE(rtl::dump_schedule(g, s).find("## stage 0"), std::string::npos);
@@ -264,12 +265,45 @@ TEST(RtlSchedule, RegistersAndChaining) {
                    m.dsp_out_ns * m.chaining.register_out + m.chaining.adder * rtl::adder_ns(h.node(sum).fmt.w));
 }
 
+// Patterns where Yosys builds more than the sum of the operations (the 2026-12-23 STA): a select
+// between a + b and a - b (opt_share makes it a negation, a multiplexer and an adder after the
+// condition) and a comparison of a select's output (a LUT tree).
+TEST(RtlSchedule, SharedAddSubAndCompareAfterSelect) {
+  rtl::Graph g;
+  const hls::Format f = hls::sfix(24, 20);
+  const int a = g.input("a", f), b = g.input("b", f), c = g.input("c", f);
+  const int cond = g.lt(c, g.constant(0, f));
+  const int sel = g.select(cond, g.resize(g.add(a, b), f, hls::Round::kTrunc, hls::Overflow::kWrap),
+                           g.resize(g.sub(a, b), f, hls::Round::kTrunc, hls::Overflow::kWrap));
+  const int cmp = g.le(sel, c);
+  g.output("s", sel);
+  g.output("le", cmp);
+  const rtl::DelayModel m;
+  const double extra = rtl::shared_add_sub_ns(g, sel, m);
+  EXPECT_DOUBLE_EQ(extra, m.shared_add_sub_adders * rtl::node_delay_ns(g, g.node(g.node(sel).operands[1]).operands[0], m));
+  EXPECT_EQ(rtl::shared_add_sub_ns(g, cmp, m), 0.0);  // not a select
+  const rtl::Schedule s = rtl::schedule(g, {5.0, {}});
+  EXPECT_TRUE(rtl::check_schedule(g, 5.0).empty()) << joined(rtl::check_schedule(g, 5.0));
+  const auto fin = [&](int id) { return s.finish_ns[static_cast<std::size_t>(id)]; };
+  // The condition (a sign test, wiring) is ready at once: the select ends after the two chains.
+  EXPECT_DOUBLE_EQ(fin(sel), extra + rtl::node_delay_ns(g, sel, m));
+  if (g.node(cmp).stage == g.node(sel).stage)
+    EXPECT_DOUBLE_EQ(fin(cmp), fin(sel) + m.compare_after_select_ns + rtl::node_delay_ns(g, cmp, m));
+  // A select between two unrelated sums is one LUT after them.
+  rtl::Graph h;
+  const int x = h.input("x", f), y = h.input("y", f), z = h.input("z", f);
+  const int other = h.select(h.lt(z, h.constant(0, f)), h.resize(h.add(x, y), f, hls::Round::kTrunc, hls::Overflow::kWrap),
+                             h.resize(h.sub(x, z), f, hls::Round::kTrunc, hls::Overflow::kWrap));
+  h.output("o", other);
+  EXPECT_EQ(rtl::shared_add_sub_ns(h, other, m), 0.0);
+}
+
 TEST(RtlSchedule, CheckerRejectsBadSchedules) {
   rtl::Graph g = two_multiplies();
   rtl::schedule(g, {5.0, {}});
   const int m1 = find_op(g, rtl::Op::kMul, 0), m2 = find_op(g, rtl::Op::kMul, 1);
   ASSERT_EQ(g.node(m1).stage, 0);
-  ASSERT_EQ(g.node(m2).stage, 1);
+  ASSERT_EQ(g.node(m2).stage, 2);
 
   // Both multiplies forced into stage 0 (with everything after them): the second would chain
   // after the first's DSP register.

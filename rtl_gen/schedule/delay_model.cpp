@@ -60,6 +60,21 @@ bool feeds_only_multiplies(const Graph& g, int id) {
 
 }  // namespace
 
+int behind_wiring(const Graph& g, int id) {
+  while (is_wiring(g, g.node(id))) id = g.node(id).operands[0];
+  return id;
+}
+
+double shared_add_sub_ns(const Graph& g, int select_id, const DelayModel& m) {
+  const Node& s = g.node(select_id);
+  if (s.op != Op::kSelect) return 0.0;
+  const Node& p = g.node(behind_wiring(g, s.operands[1]));
+  const Node& q = g.node(behind_wiring(g, s.operands[2]));
+  const bool pair = (p.op == Op::kAdd && q.op == Op::kSub) || (p.op == Op::kSub && q.op == Op::kAdd);
+  if (!pair || p.operands != q.operands) return 0.0;
+  return m.shared_add_sub_adders * std::max(node_delay_ns(g, p.id, m), node_delay_ns(g, q.id, m));
+}
+
 double stage_budget_ns(double period_ns, const DelayModel& m) { return period_ns - m.clock_to_q_ns - m.setup_ns; }
 
 double adder_ns(int width, const DelayModel& m) { return m.carry_base_ns + m.carry_per_bit_ns * width; }

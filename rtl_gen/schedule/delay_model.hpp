@@ -42,6 +42,11 @@ struct DelayModel {
   double compare_per_bit_ns = 0.0097;
   double compare_const_base_ns = 0.980;  // against a constant
   double compare_const_per_bit_ns = 0.0081;
+  double compare_after_select_ns = 0.14;  // a comparator of a select's output, same stage: ABC
+                                          // builds it as a LUT / MUXF tree (the fit's cmp_after_sel)
+  double shared_add_sub_adders = 1.6;  // adders' worth after a select's condition when the select
+                                       // picks a + b or a - b (shared_add_sub_ns): one CORDIC
+                                       // step, 2.47 ns of STA after its register (2026-12-23)
   double minmax_mux_ns = 0.127;   // the select after a min / max comparison
   double saturate_mux_ns = 0.40;  // the select of a saturating resize
   double dsp_setup_ns = 1.416;    // DSP48E1 A input -> multiplier register (MREG) setup
@@ -102,6 +107,18 @@ double chaining_factor(Op op, const DelayModel::Chaining& c);
 // The node's delay alone between registers (the micro-benchmark coefficients, no
 // chaining factor).
 double own_delay_ns(const Graph& g, int id, const DelayModel& m = {}, const std::vector<int>* demand = nullptr);
+
+// Node `id` seen through wiring (resizes that only truncate or wrap, scale_pow2, constant
+// shifts): the first operation behind it.
+int behind_wiring(const Graph& g, int id);
+
+// A select between a + b and a - b (seen through wiring): Yosys' opt_share merges the two into
+// a negation, a multiplexer and an adder controlled by the select's condition, so a late
+// condition runs through carry chains, not one LUT. The extra delay after the condition
+// (shared_add_sub_adders x the slower adder at full width), or 0 when the select is not such a
+// pair. Found by the 2026-12-23 STA: once the value-range pass left the CORDIC's adds
+// unsaturated, its rotation sign took that path (noise 5.78 ns, rollout 5.66 ns at 5 ns).
+double shared_add_sub_ns(const Graph& g, int select_id, const DelayModel& m = {});
 
 // When `operand`'s value is ready for a user `distance` stages later (distance >= 1): at once
 // (0) from a flip-flop, dsp_out_ns from a registered multiply's MREG (distance 1), srl_out_ns

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "rtl_gen/ir/bit_demand.hpp"
+#include "rtl_gen/ir/node_plan.hpp"
 
 namespace mppi::rtl {
 namespace {
@@ -50,13 +51,27 @@ constexpr double kNever = 1e30;  // a start that fits no stage
 double start_time(const Graph& g, const Node& n, int st, const std::vector<int>& stage, const std::vector<double>& finish,
                   const DelayModel& m) {
   double start = 0.0;
-  for (int o : n.operands) {
+  // A select's condition may drive a shared adder-subtractor (shared_add_sub_ns).
+  const double cond_extra = n.op == Op::kSelect ? shared_add_sub_ns(g, n.id, m) : 0.0;
+  for (std::size_t k = 0; k < n.operands.size(); ++k) {
+    const int o = n.operands[k];
     const auto oi = static_cast<std::size_t>(o);
     if (g.node(o).op == Op::kConst) continue;
+    double ready = 0.0;
     if (stage[oi] == st)
-      start = std::max(start, registered_multiply(g, o, m) ? kNever : finish[oi]);
+      ready = registered_multiply(g, o, m) ? kNever : finish[oi];
     else
-      start = std::max(start, register_ready_ns(g, o, st - stage[oi], m));
+      ready = register_ready_ns(g, o, st - stage[oi], m);
+    // A product read by a multiply the next cycle, directly or through wiring: Yosys then drives
+    // the second DSP from the first's P register and cascades it (B -> PCOUT -> PCIN), 5.5 ns in
+    // its STA (2026-12-23); one more register between them keeps that chain from a flip-flop.
+    const int src = behind_wiring(g, o);
+    if (n.op == Op::kMul && registered_multiply(g, src, m) && st - stage[static_cast<std::size_t>(src)] == 1) ready = kNever;
+    double extra = k == 0 ? cond_extra : 0.0;
+    if ((n.op == Op::kLt || n.op == Op::kLe) && stage[oi] == st && g.node(behind_wiring(g, o)).op == Op::kSelect &&
+        !is_sign_test(g, n.id) && !known_compare(g, n.id))
+      extra = m.compare_after_select_ns;
+    start = std::max(start, ready + extra);
   }
   return start;
 }
