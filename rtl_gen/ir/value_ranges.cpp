@@ -2,31 +2,16 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <stdexcept>
 
 #include "rtl_gen/ir/interpreter.hpp"
+#include "rtl_gen/ir/node_plan.hpp"
 
 namespace mppi::rtl {
 namespace {
 
-constexpr i128 kHuge = i128{1} << 125;  // beyond every format's raw range
-
 ValueRange whole(Format f) { return {min_raw(f), max_raw(f)}; }
-
-// x (fraction count fx) on the grid of fraction count f with resize's rounding, before any
-// overflow: monotone in x. Values beyond every format come back as +-kHuge.
-i128 aligned(i128 x, int fx, int f, Round r) {
-  const int s = fx - f;
-  if (s > 0) {
-    if (s >= 127) return x < 0 ? -1 : 0;  // |x| < 2^126: the floor is the sign (half up adds 0 or 1)
-    const i128 q = x >> s;
-    return r == Round::kHalfUp ? q + ((x >> (s - 1)) & 1) : q;
-  }
-  const int up = -s;
-  if (x == 0) return 0;
-  if (up >= 125 || x >= (i128{1} << (125 - up)) || x < -(i128{1} << (125 - up))) return x < 0 ? -kHuge : kHuge;
-  return static_cast<i128>(static_cast<u128>(x) << up);
-}
 
 // The node's op on its operands' interval ends: for ops monotone in each operand, the extremes
 // are among the corners (a single corner per end for add, sub, neg, min, max).
@@ -44,13 +29,12 @@ ValueRange corners(const Graph& g, const Node& n, const ValueRange& a, const Val
   return {lo, hi};
 }
 
-ValueRange resize_range(const Graph& g, const Node& n, const ValueRange& a) {
-  const int fa = g.node(n.operands[0]).fmt.f;
-  const i128 lo = aligned(a.lo, fa, n.fmt.f, n.round), hi = aligned(a.hi, fa, n.fmt.f, n.round);
-  const i128 mn = min_raw(n.fmt), mx = max_raw(n.fmt);
-  if (n.overflow == Overflow::kSat) return {std::clamp(lo, mn, mx), std::clamp(hi, mn, mx)};
-  if (lo >= mn && hi <= mx) return {lo, hi};
-  return whole(n.fmt);  // wraps somewhere
+// Rounding and saturation are monotone, so is wrapping where nothing overflows.
+ValueRange resize_range(const Graph& g, const Node& n, const std::vector<ValueRange>& r) {
+  if (n.overflow == Overflow::kWrap && resize_can_overflow(g, n.id, r)) return whole(n.fmt);
+  const ValueRange& a = r[static_cast<std::size_t>(n.operands[0])];
+  const std::array<i128, 1> lo{a.lo}, hi{a.hi};
+  return {evaluate_node(g, n.id, lo), evaluate_node(g, n.id, hi)};
 }
 
 ValueRange range_of(const Graph& g, const Node& n, const std::vector<ValueRange>& r) {
@@ -64,13 +48,13 @@ ValueRange range_of(const Graph& g, const Node& n, const std::vector<ValueRange>
     case Op::kMin:
     case Op::kMax: return corners(g, n, op(0), op(1));
     case Op::kNeg: return {-op(0).hi, -op(0).lo};
-    case Op::kResize: return resize_range(g, n, op(0));
+    case Op::kResize: return resize_range(g, n, r);
     case Op::kScalePow2:
     case Op::kOutput: return op(0);
     case Op::kLt:
     case Op::kLe: {
-      const int d = decided_compare(g, n.id, r);
-      return d < 0 ? ValueRange{0, 1} : ValueRange{d, d};
+      const std::optional<bool> d = decided_compare(g, n.id, r);
+      return d ? ValueRange{*d, *d} : ValueRange{0, 1};
     }
     case Op::kSelect: {
       const ValueRange& c = op(0);
@@ -97,24 +81,17 @@ std::vector<ValueRange> value_ranges(const Graph& g) {
 }
 
 bool resize_can_overflow(const Graph& g, int id, const std::vector<ValueRange>& ranges) {
-  const Node& n = g.node(id);
-  if (n.op != Op::kResize) throw std::logic_error("resize_can_overflow: not a resize");
-  const ValueRange& a = ranges[static_cast<std::size_t>(n.operands[0])];
-  const int fa = g.node(n.operands[0]).fmt.f;
-  return aligned(a.lo, fa, n.fmt.f, n.round) < min_raw(n.fmt) || aligned(a.hi, fa, n.fmt.f, n.round) > max_raw(n.fmt);
+  const ValueRange& a = ranges[static_cast<std::size_t>(g.node(id).operands[0])];
+  const ResizePlan p = plan_resize(g, id, a.lo, a.hi);
+  return p.leaves_high || p.leaves_low;
 }
 
-int decided_compare(const Graph& g, int id, const std::vector<ValueRange>& ranges) {
+std::optional<bool> decided_compare(const Graph& g, int id, const std::vector<ValueRange>& ranges) {
   const Node& n = g.node(id);
   if (n.op != Op::kLt && n.op != Op::kLe) throw std::logic_error("decided_compare: not a comparison");
   const ValueRange& a = ranges[static_cast<std::size_t>(n.operands[0])];
   const ValueRange& b = ranges[static_cast<std::size_t>(n.operands[1])];
-  // a < b (or a <= b) for all values when it holds for a's largest and b's smallest; never when
-  // it fails for a's smallest and b's largest.
-  const std::array<i128, 2> always{a.hi, b.lo}, never{a.lo, b.hi};
-  if (evaluate_node(g, id, always) != 0) return 1;
-  if (evaluate_node(g, id, never) == 0) return 0;
-  return -1;
+  return known_compare(g, id, a.lo, a.hi, b.lo, b.hi);
 }
 
 }  // namespace mppi::rtl

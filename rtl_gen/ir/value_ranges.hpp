@@ -4,6 +4,7 @@
 // format cannot saturate, and a comparison the intervals decide is a constant.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "rtl_gen/ir/ir.hpp"
@@ -18,10 +19,10 @@ struct ValueRange {
 std::vector<ValueRange> value_ranges(const Graph& g);
 
 // For a resize node: whether some value of its operand's range leaves its format (before the
-// overflow mode acts), i.e. whether it can saturate or wrap.
+// overflow mode acts), i.e. whether it can saturate or wrap (plan_resize on that range).
 bool resize_can_overflow(const Graph& g, int id, const std::vector<ValueRange>& ranges);
 
-// For a kLt or kLe node: 1 or 0 when its operands' ranges decide it, else -1.
-int decided_compare(const Graph& g, int id, const std::vector<ValueRange>& ranges);
+// For a kLt or kLe node: its result when its operands' ranges decide it (known_compare on them).
+std::optional<bool> decided_compare(const Graph& g, int id, const std::vector<ValueRange>& ranges);
 
 }  // namespace mppi::rtl

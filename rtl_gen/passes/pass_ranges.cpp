@@ -11,13 +11,15 @@ PassStats apply_value_ranges(Graph& g) {
   const std::vector<ValueRange> ranges = value_ranges(g);
   Rewriter rw(g);
   for (const Node& n : g.nodes()) {
+    const bool compare = n.op == Op::kLt || n.op == Op::kLe;
+    const std::optional<bool> decided = compare ? decided_compare(g, n.id, ranges) : std::nullopt;
     if (n.op == Op::kResize && n.overflow == Overflow::kSat && !resize_can_overflow(g, n.id, ranges)) {
       Node wrap = n;
       wrap.overflow = Overflow::kWrap;
       rw.map(n.id, rw.to().clone(wrap, rw.mapped_operands(n)));
       ++st.rewrites;
-    } else if ((n.op == Op::kLt || n.op == Op::kLe) && decided_compare(g, n.id, ranges) >= 0) {
-      rw.map(n.id, rw.to().constant(decided_compare(g, n.id, ranges), kBit));
+    } else if (decided) {
+      rw.map(n.id, rw.to().constant(*decided ? 1 : 0, kBit));
       ++st.rewrites;
     } else {
       rw.copy(n);

@@ -24,6 +24,11 @@ PassStats fold_constants(Graph& g);
 // ScalePow2 by 0, a Select on a constant condition or between one node twice, min/max(a, a).
 PassStats simplify(Graph& g);
 
+// From each node's value range (rtl_gen/ir/value_ranges.hpp): a saturating resize that cannot
+// saturate becomes a wrapping one (its comparators and multiplexer go), a comparison the ranges
+// decide becomes a constant (and fold/simplify then drop the select it drove).
+PassStats apply_value_ranges(Graph& g);
+
 // Structural hashing: a node equal to an earlier one (op, operands up to order for commutative
 // ops, attributes) is replaced by it. Ports are never merged.
 PassStats eliminate_common_subexpressions(Graph& g);
@@ -37,11 +42,6 @@ PassStats eliminate_dead_nodes(Graph& g);
 // product's. `max_adders` is the most adders (and negations) that replace one multiplier: two,
 // a guess at the break-even against a DSP multiplier at these widths, to be revisited with
 // the scheduler's delay model.
-// From each node's value range (rtl_gen/ir/value_ranges.hpp): a saturating resize that cannot
-// saturate becomes a wrapping one (its comparators and multiplexer go), a comparison the ranges
-// decide becomes a constant (and fold/simplify then drop the select it drove).
-PassStats apply_value_ranges(Graph& g);
-
 struct StrengthOptions {
   int max_adders = 2;
 };

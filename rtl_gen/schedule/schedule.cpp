@@ -44,6 +44,26 @@ namespace {
 
 constexpr double kNever = 1e30;  // a start that fits no stage
 
+// When operand k of node n (in stage st) is ready for it, with the Yosys patterns of the delay
+// model (rtl_gen/README.md, "Delay model").
+double operand_ready(const Graph& g, const Node& n, std::size_t k, int st, const std::vector<int>& stage,
+                     const std::vector<double>& finish, const DelayModel& m) {
+  const int o = n.operands[k];
+  const auto oi = static_cast<std::size_t>(o);
+  const int src = behind_wiring(g, o);
+  // A product read by a multiply the next cycle, directly or through wiring: Yosys then drives
+  // the second DSP from the first's P register and cascades it (B -> PCOUT -> PCIN), 5.5 ns in
+  // its STA (2026-12-23); one more register between them keeps that chain from a flip-flop.
+  if (n.op == Op::kMul && registered_multiply(g, src, m) && st - stage[static_cast<std::size_t>(src)] == 1) return kNever;
+  const bool same_stage = stage[oi] == st;
+  if (same_stage && registered_multiply(g, o, m)) return kNever;
+  const double ready = same_stage ? finish[oi] : register_ready_ns(g, o, st - stage[oi], m);
+  if (n.op == Op::kSelect) return ready + (k == 0 ? shared_add_sub_ns(g, n.id, m) : 0.0);
+  const bool after_select = same_stage && (n.op == Op::kLt || n.op == Op::kLe) && g.node(src).op == Op::kSelect &&
+                            !is_sign_test(g, n.id) && !known_compare(g, n.id);
+  return ready + (after_select ? m.compare_after_select_ns : 0.0);
+}
+
 // When node n, placed in stage st, can start: the latest of its operands' ready times. An
 // operand of the same stage is ready at its finish, except a registered multiply, whose value
 // exists only in the next stage (kNever); one from an earlier stage comes out of a register
@@ -51,28 +71,8 @@ constexpr double kNever = 1e30;  // a start that fits no stage
 double start_time(const Graph& g, const Node& n, int st, const std::vector<int>& stage, const std::vector<double>& finish,
                   const DelayModel& m) {
   double start = 0.0;
-  // A select's condition may drive a shared adder-subtractor (shared_add_sub_ns).
-  const double cond_extra = n.op == Op::kSelect ? shared_add_sub_ns(g, n.id, m) : 0.0;
-  for (std::size_t k = 0; k < n.operands.size(); ++k) {
-    const int o = n.operands[k];
-    const auto oi = static_cast<std::size_t>(o);
-    if (g.node(o).op == Op::kConst) continue;
-    double ready = 0.0;
-    if (stage[oi] == st)
-      ready = registered_multiply(g, o, m) ? kNever : finish[oi];
-    else
-      ready = register_ready_ns(g, o, st - stage[oi], m);
-    // A product read by a multiply the next cycle, directly or through wiring: Yosys then drives
-    // the second DSP from the first's P register and cascades it (B -> PCOUT -> PCIN), 5.5 ns in
-    // its STA (2026-12-23); one more register between them keeps that chain from a flip-flop.
-    const int src = behind_wiring(g, o);
-    if (n.op == Op::kMul && registered_multiply(g, src, m) && st - stage[static_cast<std::size_t>(src)] == 1) ready = kNever;
-    double extra = k == 0 ? cond_extra : 0.0;
-    if ((n.op == Op::kLt || n.op == Op::kLe) && stage[oi] == st && g.node(behind_wiring(g, o)).op == Op::kSelect &&
-        !is_sign_test(g, n.id) && !known_compare(g, n.id))
-      extra = m.compare_after_select_ns;
-    start = std::max(start, ready + extra);
-  }
+  for (std::size_t k = 0; k < n.operands.size(); ++k)
+    if (g.node(n.operands[k]).op != Op::kConst) start = std::max(start, operand_ready(g, n, k, st, stage, finish, m));
   return start;
 }
 
