@@ -19,7 +19,9 @@
 #                           --timing its paths, cut at the modules' ports), and the
 #                           whole design as that plus each module's map times its instances in
 #                           mppi_accel.v (hierarchical synthesis: no optimisation across modules);
-#                           the parts ci/energy.sh adds up per instance
+#                           the parts ci/energy.sh adds up per instance. With --timing the whole
+#                           design is timed too: synthesized with its hierarchy, the netlist
+#                           then flattened, so paths across module ports count (sta.sh HIER=1)
 # A module whose generated Verilog is byte for byte the one last synthesized into $OUT (its hash
 # is kept beside its map) is not synthesized again: its row says "reused".
 # Tables in $OUT/synth.md (OUT default build/synth).
@@ -80,9 +82,10 @@ shares() {  # shares LUT FF DSP BRAM36 BRAM18: one line, the xczu9eg's capacity
     printf "LUT %.1f%%, FF %.1f%%, DSP %.1f%%, BRAM %.1f%% (BRAM36 + BRAM18 / 2 of 912)\n",
            100 * l / 274080, 100 * f / 548160, 100 * d / 2520, 100 * (b + h / 2) / 912 }'
 }
-timing() {  # timing NAME TOP FILES...: the row of ci/synth/sta.sh (tab-separated)
+timing() {  # timing NAME TOP FILES...: the row of ci/synth/sta.sh (tab-separated); the top level unwrapped
   local name=$1; shift
-  WRAP=$([ "$name" = mppi_accel ] && echo 0 || echo 1) PERIOD_PS=$period_ps LIBS="${STA_LIBS:-}" ci/synth/sta.sh "$OUT/sta_$name" "$@" >&2
+  WRAP=$([ "$1" = mppi_accel ] && echo 0 || echo 1) PERIOD_PS=$period_ps LIBS="${STA_LIBS:-}" HIER="${STA_HIER:-0}" \
+    MEMLIMIT_KB="${STA_MEMLIMIT_KB:-8000000}" ci/synth/sta.sh "$OUT/sta_$name" "$@" >&2
   cat "$OUT/sta_$name/row.tsv"
 }
 model_ns() {  # the generator's predicted register-to-register arrival of a datapath (schedule.json)
@@ -148,7 +151,16 @@ if [ "$PARTS" = 1 ]; then
     read -r -a sum <<< "$total"
     total="$(( sum[0] + n * add[0] )) $(( sum[1] + n * add[1] )) $(( sum[2] + n * add[2] )) $(( sum[3] + n * add[3] )) $(( sum[4] + n * add[4] ))"
   done
-  row "whole" $total "$(( $(date +%s) - run_start ))" "" >> "$OUT/synth.md"
+  # The whole design's timing: each module synthesized once, the mapped netlist flattened, so
+  # every path is timed, across module ports too (ci/synth/sta.sh HIER=1).
+  t=""
+  if [ "$TIMING" = 1 ]; then
+    files=$(ls "$OUT"/rtl/*.v | tr '\n' ' ')
+    # shellcheck disable=SC2086
+    t=$(STA_HIER=1 STA_MEMLIMIT_KB=16000000 timing whole mppi_accel $files)
+    if [ "$(cut -f2 <<< "$t")" -gt "$period_ps" ]; then over+=" whole"; fi
+  fi
+  row "whole" $total "$(( $(date +%s) - run_start ))" "$t" >> "$OUT/synth.md"
   { echo; echo "mppi_accel on the xczu9eg (hierarchical: top level +${instances%,}; seconds: the whole run): $(shares $total)"; } >> "$OUT/synth.md"
   TOP=0
 fi

@@ -18,7 +18,7 @@ TEST(LatencyModel, PhasesAtHandComputedDepths) {
   const LatencyModel m = predict_latency(512, 16, 4, d);
   EXPECT_EQ(m.G, 32);  // the smallest G >= 27 that divides K / P = 128 wastes no slot
   EXPECT_EQ(m.groups, 4);
-  EXPECT_EQ(m.load, 2);  // the loops start with the load (L_seed + L_noise >= 4)
+  EXPECT_EQ(m.load, 2);  // the loops start with the load (L_seed + L_noise >= 5)
   EXPECT_EQ(m.rollout, 4 * 32 * 16 + 6 + 27 + 22);
   EXPECT_EQ(m.weighting, 128 / 2 + 12 + 2 + 2);  // two readers per lane, their sum, the tree
   EXPECT_EQ(m.update, 18 + 9 + 32 + 5);  // 1/S, then the 2N words through tail_word (ACCELERATOR.md)
@@ -45,7 +45,23 @@ TEST(LatencyModel, LanesScaleAndDepthLimitsUtilisation) {
 
 TEST(LatencyModel, ShortSeedAndNoiseDelayTheLoopsUntilTheFirstWords) {
   const ModuleDepths d{1, 2, 22, 12, 18};
-  EXPECT_EQ(predict_latency(512, 16, 4, d).load, 2 + 1);
+  EXPECT_EQ(predict_latency(512, 16, 4, d).load, 2 + 2);  // L_seed + L_noise = 3, two short of 5
+}
+
+// The running minimum's tree: two compare levels per register, the last with j_min's compare; the
+// weighting waits only from the second register on (P > 8).
+TEST(LatencyModel, TheRunningMinimumWaitsOnlyBeyondEightLanes) {
+  const int registers[] = {0, 0, 0, 1, 1, 1, 1, 1, 1, 2};  // P = 0 .. 9
+  for (int P = 1; P <= 9; ++P) EXPECT_EQ(running_minimum_registers(P), registers[P]) << "P = " << P;
+  EXPECT_EQ(running_minimum_registers(16), 2);
+  EXPECT_EQ(running_minimum_registers(17), 2);
+  EXPECT_EQ(running_minimum_registers(64), 3);
+  EXPECT_EQ(weighting_wait(8), 0);
+  EXPECT_EQ(weighting_wait(16), 1);
+  EXPECT_EQ(weighting_wait(64), 2);
+  const ModuleDepths d{12, 42, 41, 16, 13, 15};
+  EXPECT_EQ(predict_latency(512, 16, 16, d).weighting - predict_latency(512, 16, 8, d).weighting,
+            (512 / 16 - 512 / 8) / 2 + 1 + 1);  // half the readers' trajectories, one tree level, the wait
 }
 
 // The lane sums' fill (rtl_gen/ACCELERATOR.md, phase 5: 2W - 2 floor(W/2) + ceil(log4(P R))

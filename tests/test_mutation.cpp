@@ -290,8 +290,8 @@ TEST(Mutation, ProtocolKindsOnThePaperDesign) {
   EXPECT_EQ(find(s, "mppi_accel.v:reset:reset:sl_j:dropped"), nullptr) << "sl_j is cleared again at each start";
   EXPECT_NE(find(s, "mppi_accel.v:reset:restart:sl_j:dropped"), nullptr);
   EXPECT_EQ(find(s, "mppi_accel.v:reset:reset:state:dropped"), nullptr) << "the state's reset is the FSM's";
-  EXPECT_EQ(mutated(s, "mppi_accel.v:signedness:cmin_1:unsigned<"),
-            "wire [31:0] cmin_1 = l1_cost_next < cmin_0 ? l1_cost_next : cmin_0;");
+  EXPECT_EQ(mutated(s, "mppi_accel.v:signedness:cmin_1_0:unsigned<"),
+            "wire [31:0] cmin_1_0 = l1_cost_next < l0_cost_next ? l1_cost_next : l0_cost_next;");
   EXPECT_EQ(mutated(s, "rollout.v:signedness:rollout_lt_n22:unsigned"),
             "wire rollout_lt_n22 = {rollout_resize_n20} < {rollout_const_n18};  // stage 0, lt, u1.0");
   EXPECT_EQ(mutated(s, "mppi_accel.v:width:input:step_r:narrow"), "step_r <= step[30:0];");

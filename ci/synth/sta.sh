@@ -8,6 +8,10 @@
 #   env PERIOD_PS   the clock period the endpoints are checked against (default 5000)
 #   env LIBS        files of modules kept as black boxes (read -lib): paths into and out of
 #                   them are cut at their ports, so only TOP's own logic is timed
+#   env HIER=1      synthesize each module once with the hierarchy kept (as ci/synth.sh --parts
+#                   counts area), then flatten the mapped netlist: `sta` then times every path of
+#                   the whole design, across module ports too, without a flattened synthesis
+#                   (29 minutes and 10 GB at paper P = 4; this way about 5 minutes and 1 GB)
 #   env MEMLIMIT_KB virtual memory limit of Yosys (default 8000000; a runaway synthesis fails
 #                   instead of swapping)
 # Writes OUT/summary.txt (sta_report.py) and OUT/row.tsv: top, worst arrival ps, start, end,
@@ -27,7 +31,11 @@ if [ "${WRAP:-0}" = 1 ]; then
 fi
 # Synthesis, then timing on the written netlist with the cell library's timing arcs (read
 # after synthesis: synth_xilinx's own cell models carry no specify blocks).
-synth="$read_files synth_xilinx -family xc7 -flatten -noiopad -noclkbuf -top $synth_top; write_json $out/synth.json"
+if [ "${HIER:-0}" = 1 ]; then
+  synth="$read_files synth_xilinx -family xc7 -noiopad -noclkbuf -top $synth_top; flatten; write_json $out/synth.json"
+else
+  synth="$read_files synth_xilinx -family xc7 -flatten -noiopad -noclkbuf -top $synth_top; write_json $out/synth.json"
+fi
 timing="read_verilog -lib -specify +/xilinx/cells_sim.v; read_json $out/cut.json; sta; proc; write_json $out/sta.json"
 ulimit -v "${MEMLIMIT_KB:-8000000}"
 start=$(date +%s)

@@ -24,7 +24,7 @@ Item valid_wire(std::string name, std::optional<Expr> init) {
   return wire(std::move(name), std::nullopt, std::move(init)).with_mark(mark("valid", target));
 }
 
-Section loop_counter(const Layout& l, const std::string& c, int stage) {
+Section loop_counter(const Layout& l, const std::string& c, int stage, bool with_valid) {
   const auto r = [&](const char* field) { return ref(c + field); };
   const int gw = l.slot_w, tw = l.step_w, iw = l.trajectory_w;
   const auto restart = [&](bool active) {
@@ -45,8 +45,10 @@ Section loop_counter(const Layout& l, const std::string& c, int stage) {
   s.push_back(reg(c + "_j", bits(gw)));
   s.push_back(reg(c + "_t", bits(tw)));
   s.push_back(reg(c + "_base", bits(iw)));
-  s.push_back(wire(c + "_i", bits(iw), add(r("_base"), zero_extended(r("_j"), gw, iw))));
-  s.push_back(valid_wire(c + "_valid", land(r("_active"), paren(lt(r("_i"), dec(iw, l.per_lane))))));
+  if (with_valid) {
+    s.push_back(wire(c + "_i", bits(iw), add(r("_base"), zero_extended(r("_j"), gw, iw))));
+    s.push_back(valid_wire(c + "_valid", land(r("_active"), paren(lt(r("_i"), dec(iw, l.per_lane))))));
+  }
   s.push_back(wire(c + "_last_j", std::nullopt, eq(r("_j"), dec(gw, l.G - 1))));
   s.push_back(wire(c + "_last_t", std::nullopt, eq(r("_t"), dec(tw, l.N - 1))));
   s.push_back(wire(c + "_last", std::nullopt,

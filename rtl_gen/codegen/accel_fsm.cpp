@@ -48,7 +48,7 @@ Section phase_fsm(const Layout& l) {
                                     assign(la, dec(la_w, 0)), go("S_LOAD")})},
              2),
        phase("S_LOAD", {assign(la, add(la, dec(la_w, 1))), if_(eq(la, dec(la_w, 4ULL * l.N)), {go("S_ROLL")})}, 2),
-       phase("S_ROLL", {if_(ref("ro_last"), {assign(wc, dec(wc_w, 0)).with_stage(3), go("S_WEIGHT")})}, 2),
+       phase("S_ROLL", {if_(ref(l.weighting_wait == 0 ? "ro_last" : "jmin_done"), {assign(wc, dec(wc_w, 0)).with_stage(3), go("S_WEIGHT")})}, 2),
        phase("S_WEIGHT",
              {assign(wc, add(wc, dec(wc_w, 1))),
               if_(eq(wc, dec(wc_w, static_cast<u128>(l.weighting_end))), {go("S_TREE")})},

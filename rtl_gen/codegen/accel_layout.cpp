@@ -25,7 +25,8 @@ Layout make_layout(const hls::KernelParams& kp, double period_ns, const ModuleDe
   if (l.loop_delay < 2) throw std::logic_error("accelerator: datapath latencies too short");
   // The loops start while the load runs: the rollout's step t (slot 0) takes its first input at
   // load cycle loops_start + L_seed + L_noise + 1 + t G and reads x0 (readable from cycle 5),
-  // u_t (2t + 3) and xref_t (4t + 5), so loops_start + L_seed + L_noise >= 4 and G >= 4 suffice.
+  // u_t (2t + 3) and xref_t (4t + 5), these two one cycle earlier (the rp loop's prefetch), so
+  // loops_start + L_seed + L_noise >= 5 and G >= 4 suffice.
   l.loops_start = loops_start(depths);
   if (G < 4) throw std::logic_error("accelerator: G < 4 would read a reference step before its load");
   if (depths.weight < 1) throw std::logic_error("accelerator: the noise row's read is issued L_weight - 1 cycles after its cost's");
@@ -54,6 +55,7 @@ Layout make_layout(const hls::KernelParams& kp, double period_ns, const ModuleDe
   l.readers = weighting_readers(l.per_lane);
   l.reader_depth = l.per_lane / l.readers;
   l.weighting_end = weighting_end(l.per_lane, depths.weight);
+  l.weighting_wait = weighting_wait(l.P);
   l.lane_address_w = bits_for(l.reader_depth - 1);
   l.weight_count_w = bits_for(l.weighting_end);
   l.write_count_w = bits_for(2 * N);

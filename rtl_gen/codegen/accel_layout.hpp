@@ -35,6 +35,9 @@ struct Layout {
   int readers = 1;
   int reader_depth = 0;    // K / (P R): the trajectories of one reader
   int weighting_end = 0;   // wc's last value: reader_depth + L_weight, + 1 for the readers' sum when R = 2
+  // The cycles the weighting waits for the running minimum's registers after the last cost
+  // write (weighting_wait; 0 up to P = 8).
+  int weighting_wait = 0;
   // Word widths: the formats', and the widest state word (x0 and xref words).
   int pos_w = 0, yaw_w = 0, vel_w = 0, control_w = 0, noise_w = 0, cost_w = 0, weight_w = 0, weight_sum_w = 0;
   int update_w = 0, health_w = 0, reciprocal_w = 0, state_word_w = 0;
@@ -94,7 +97,9 @@ Section waveform_view(const Layout& l, std::size_t& lint_waivers);
 Section top_checks(const Layout& l, const std::vector<vast::Item>& items);
 
 // The rollout phase's loop counters (ACCELERATOR.md) and the shift register of their starts.
-inline constexpr const char* kLoopCounters[] = {"sl", "nl", "rl", "ro"};
+// Seed, noise and rollout loops, the rollout loop's prefetch (rp: one cycle ahead of rl, it reads
+// the rollout's step inputs into registers), the rollout outputs.
+inline constexpr const char* kLoopCounters[] = {"sl", "nl", "rp", "rl", "ro"};
 inline constexpr const char* kStartDelayLine = "start_d";
 
 // ---- building blocks (accel_blocks.cpp) -----------------------------------------------------
@@ -110,8 +115,8 @@ vast::Mark mark(std::string role, std::string target);
 vast::Item valid_wire(std::string name, std::optional<vast::Expr> init = std::nullopt);
 // The loop counter `c` of ACCELERATOR.md ("three loop counters, one schedule"): slot j wraps at
 // G, step t at N, the group base advances by G, so trajectory i = base + j needs no divider;
-// valid for i < K/P. Started by `<c>_start`.
-Section loop_counter(const Layout& l, const std::string& c, int stage);
+// valid for i < K/P (`<c>_valid`, `<c>_i`; left out without with_valid). Started by `<c>_start`.
+Section loop_counter(const Layout& l, const std::string& c, int stage, bool with_valid = true);
 // A delay line of `depth` registers (>= 0) from `in` to the wire `out` (declared by the caller).
 Section delay_line(const std::string& name, int width, int depth, vast::Expr in, const std::string& out);
 // An instance of `module` connecting every port of it from `by_port` in the module's order;

@@ -35,19 +35,20 @@ vast::Module top_module(const accel::Layout& l, const accel::Modules& modules, s
 // Cycles from the edge that samples ap_start to the first cycle with ap_done, phase by phase
 // (from the emitted FSM; the testbench measures it): idle -> load (1), the load's cycles before
 // the loops start (la0 = loops_start, + 1), the loops (the rollout outputs' counter ends the
-// phase; the rest of the load overlaps them), weighting (the last e's MAC, and the readers' sum
-// when there are two), the lane sum (1), the tail (its latency + the capture, or the lane sums'
-// fill when longer), the words (the feed register, the word module's latency, 2N words) and the
-// two held writes.
+// phase; the rest of the load overlaps them), weighting (the running minimum's wait, the last
+// e's MAC, and the readers' sum when there are two), the lane sum (1), the tail (its latency +
+// the capture, or the lane sums' fill when longer), the words (the feed register, the word
+// module's latency, 2N words) and the two held writes.
 void count_cycles(const accel::Layout& l, AcceleratorBuild& b) {
   const long long roll = static_cast<long long>(l.groups) * l.G * l.N;
   if (l.loops_start + l.loop_delay + roll <= 4LL * l.N)
     throw std::logic_error("accelerator: the rollout phase would end before the load");
-  b.cycles = 1 + (l.loops_start + 1) + (l.loop_delay + roll) + (l.weighting_end + 1) + 1 + (l.tail_delay + l.depths.tail + 1) +
+  b.cycles = 1 + (l.loops_start + 1) + (l.loop_delay + roll) + (l.weighting_wait + l.weighting_end + 1) + 1 + (l.tail_delay + l.depths.tail + 1) +
              (1 + l.depths.tail_word + 2LL * l.N) + 2;
   b.cycles_formula =
-      "1 + (la0 + 1) + (L_seed + L_noise + L_rollout + ceil(K/(P G)) G N) + (K/(P R) + L_weight + [R = 2] + 1) + 1 + max(L_tail + 1, L_fill) + (1 + L_tail_word + 2N) + 2,"
-      " la0 = max(0, 4 - L_seed - L_noise), R = 2 readers per lane when K/P is even,"
+      "1 + (la0 + 1) + (L_seed + L_noise + L_rollout + ceil(K/(P G)) G N) + (W_min + K/(P R) + L_weight + [R = 2] + 1) + 1 + max(L_tail + 1, L_fill) + (1 + L_tail_word + 2N) + 2,"
+      " la0 = max(0, 5 - L_seed - L_noise), R = 2 readers per lane when K/P is even,"
+      " W_min = max(0, floor(ceil(log2 P) / 2) - 1) (the running minimum's wait),"
       " L_fill = 2 W - 2 floor(W/2) + ceil(log4(P R)) (the lane sums' shifts to the first word's taps)";
 }
 

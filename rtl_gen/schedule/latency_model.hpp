@@ -36,8 +36,24 @@ inline int weighting_end(int per_lane, int weight_depth) {
 }
 
 // The load address at which the loops start (ACCELERATOR.md, phase 1): at once when the seed
-// and noise fill covers the first words' arrival (L_seed + L_noise >= 4), else that much later.
-inline int loops_start(const ModuleDepths& d) { return d.seed + d.noise >= 4 ? 0 : 4 - d.seed - d.noise; }
+// and noise fill covers the first words' arrival (L_seed + L_noise >= 5: the rollout's step
+// inputs are read one cycle before its own start), else that much later.
+inline int loops_start(const ModuleDepths& d) { return d.seed + d.noise >= 5 ? 0 : 5 - d.seed - d.noise; }
+
+// The running minimum over the P lanes' costs (ACCELERATOR.md, phase 3) is a tree of
+// ceil(log2 P) compare-and-select levels. Each level is about 1.6 ns in Yosys' STA, so a register
+// follows every two levels, and the last cycle holds one level and the compare with j_min:
+// ceil((levels - 1) / 2) registers.
+inline int running_minimum_levels(int P) {
+  int levels = 0;
+  while ((1 << levels) < P) ++levels;
+  return levels;
+}
+inline int running_minimum_registers(int P) { return running_minimum_levels(P) / 2; }
+
+// The weighting reads j_min two cycles after the last cost write, so one register of the
+// running minimum is free; each further one makes the weighting wait a cycle.
+inline int weighting_wait(int P) { return running_minimum_registers(P) > 1 ? running_minimum_registers(P) - 1 : 0; }
 
 // Chooses G as the G >= max(rollout, noise) depth that minimises the rollout phase (a divisor of
 // K / P if one is close). Throws std::invalid_argument if K is not a multiple of P.
