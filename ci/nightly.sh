@@ -5,7 +5,7 @@
 #   - the closed-loop experiment over all 55 tests with golden, csim and the RTL in the loop
 #     side by side (cycles per step, latency at the design's clock; about 25 minutes for the rtl row),
 #   - RTL code coverage of the paper design on every recorded transaction (ci/coverage.sh),
-#   - open static timing of every generated module (ci/synth.sh --timing --check),
+#   - open static timing of every generated module and the whole design (ci/synth.sh --parts --timing --check),
 #   - the formal checks (ci/formal.sh), the mutation run (ci/mutation.sh), the sanitizer build (ci/sanitize.sh), fuzzing
 #     (ci/fuzz.sh), the precision sweep and the benchmarks.
 # Writes a Markdown summary with the tables and links into $OUT (default build/nightly).
@@ -42,9 +42,10 @@ skip coverage || timed coverage env DESIGN=paper OUT="$OUT/coverage" ci/coverage
 timed experiment "$MPPI" experiment --profile paper --controller golden,csim,rtl --min-success 0.95 \
   --out "$OUT/experiment" > "$OUT/experiment.txt" 2> "$OUT/experiment.log"
 skip mutation || timed mutation env MUTATION_OUT="$OUT/mutation" ci/mutation.sh > "$OUT/mutation.txt" 2>&1
-# Open static timing of every module and the tail (Yosys sta, 7-series cells): each must meet
-# the 5 ns period it was scheduled for.
-skip timing || timed timing env OUT="$OUT/synth" MPPI="$MPPI" ci/synth.sh --timing --check --no-top > "$OUT/timing.txt" 2>&1
+# Open static timing (Yosys sta, 7-series cells) of every module, of the top level's own logic
+# and of the whole design (its hierarchical netlist flattened: paths across module ports): each
+# must meet the 5 ns period it was scheduled for. With the area of each (--parts).
+skip timing || timed timing env OUT="$OUT/synth" MPPI="$MPPI" ci/synth.sh --parts --timing --check > "$OUT/timing.txt" 2>&1
 # The formal checks (ci/formal.sh): the control properties of the ci design to its latency + 2,
 # and the proofs of the mutants mutation/equivalent.tsv calls equivalent.
 skip formal || timed formal env OUT="$OUT/formal" ci/formal.sh > "$OUT/formal.txt" 2>&1
