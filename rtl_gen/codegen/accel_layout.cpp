@@ -23,6 +23,8 @@ Layout make_layout(const hls::KernelParams& kp, double period_ns, const ModuleDe
   if (G < depths.noise || G < depths.rollout) throw std::logic_error("accelerator: G below a loop depth");
   l.loop_delay = depths.seed + depths.noise + depths.rollout;
   if (l.loop_delay < 2) throw std::logic_error("accelerator: datapath latencies too short");
+  if (depths.seed + depths.noise < 1)  // the rp loop starts a cycle before the rollout loop
+    throw std::logic_error("accelerator: the rollout loop's prefetch needs L_seed + L_noise >= 1");
   // The loops start while the load runs: the rollout's step t (slot 0) takes its first input at
   // load cycle loops_start + L_seed + L_noise + 1 + t G and reads x0 (readable from cycle 5),
   // u_t (2t + 3) and xref_t (4t + 5), these two one cycle earlier (the rp loop's prefetch), so
