@@ -115,4 +115,16 @@ Format neg_format(Format a) {
 
 Format scale_pow2_format(Format a, int n) { return Format{a.w, a.f - n, a.is_signed, a.cls}; }
 
+// The finer value is floored to the coarser grid, and its dropped bits break a tie (|x| < 2^126,
+// so a shift of 127 or more leaves the sign).
+int compare_scaled(i128 x, int fx, i128 y, int fy) {
+  if (fx < fy) return -compare_scaled(y, fy, x, fx);
+  const int d = fx - fy;
+  if (d == 0) return (x > y) - (x < y);
+  const i128 q = x >> std::min(d, 127);
+  const bool rest = d >= 127 ? x != 0 : (static_cast<u128>(x) & ((u128{1} << d) - 1)) != 0;
+  if (q != y) return q < y ? -1 : 1;
+  return rest ? 1 : 0;
+}
+
 }  // namespace mppi::rtl

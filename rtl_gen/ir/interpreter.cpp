@@ -9,25 +9,6 @@ using interp_detail::Step;
 
 i128 shifted(i128 v, int s) { return static_cast<i128>(static_cast<u128>(v) << s); }
 
-// Sign of x 2^-fx - y 2^-fy, exact for any fraction counts: the finer value is floored to the
-// coarser grid, and its dropped bits break a tie.
-int compare(i128 x, int fx, i128 y, int fy) {
-  if (fx < fy) return -compare(y, fy, x, fx);
-  const int d = fx - fy;
-  if (d == 0) return (x > y) - (x < y);
-  i128 q;
-  bool rest;
-  if (d >= 127) {  // |x| < 2^126: the floor is the sign, and a negative x leaves a positive rest
-    q = x < 0 ? -1 : 0;
-    rest = x != 0;
-  } else {
-    q = x >> d;
-    rest = (static_cast<u128>(x) & ((u128{1} << d) - 1)) != 0;
-  }
-  if (q != y) return q < y ? -1 : 1;
-  return rest ? 1 : 0;
-}
-
 Step make_step(const Graph& g, const Node& n) {
   Step s;
   s.op = n.op;
@@ -67,8 +48,8 @@ Step make_step(const Graph& g, const Node& n) {
     case Op::kNeg: return -x;
     case Op::kResize: return hls::resize_raw(x, s.sa, s.out, s.round, s.overflow).raw;
     case Op::kScalePow2: return x;
-    case Op::kLt: return compare(x, s.sa, y, s.sb) < 0 ? 1 : 0;
-    case Op::kLe: return compare(x, s.sa, y, s.sb) <= 0 ? 1 : 0;
+    case Op::kLt: return compare_scaled(x, s.sa, y, s.sb) < 0 ? 1 : 0;
+    case Op::kLe: return compare_scaled(x, s.sa, y, s.sb) <= 0 ? 1 : 0;
     case Op::kSelect: return x != 0 ? y : z;
     case Op::kMin: return y < x ? y : x;
     case Op::kMax: return x < y ? y : x;

@@ -93,6 +93,9 @@ Format mul_format(Format a, Format b);
 Format neg_format(Format a);
 Format scale_pow2_format(Format a, int n);
 inline constexpr Format kBit = hls::ufix(1, 0);
+// The sign of x 2^-fx - y 2^-fy, exact for any fraction counts: kLt and kLe across formats (the
+// interpreter's rule, and the one node_plan decides comparisons by).
+int compare_scaled(i128 x, int fx, i128 y, int fy);
 
 class Graph {
  public:

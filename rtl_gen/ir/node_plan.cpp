@@ -11,18 +11,6 @@ i128 floor_shift(i128 v, int s) { return v >> std::min(s, 127); }
 // hls::resize_raw's rounding step for a right shift s > 0: monotone in v.
 i128 rounded(i128 v, int s, bool half_up) { return floor_shift(v, s) + (half_up ? (floor_shift(v, s - 1) & 1) : 0); }
 
-// Sign of x 2^-fx - y 2^-fy for any fraction counts (as the interpreter's comparison): the finer
-// value is floored to the coarser grid and its dropped bits break a tie.
-int compare(i128 x, int fx, i128 y, int fy) {
-  if (fx < fy) return -compare(y, fy, x, fx);
-  const int d = fx - fy;
-  if (d == 0) return (x > y) - (x < y);
-  const i128 q = floor_shift(x, d);
-  const bool rest = d >= 127 ? x != 0 : (static_cast<u128>(x) & ((u128{1} << d) - 1)) != 0;
-  if (q != y) return q < y ? -1 : 1;
-  return rest ? 1 : 0;
-}
-
 }  // namespace
 
 ResizePlan plan_resize(const Graph& g, int id) {
@@ -78,8 +66,8 @@ std::optional<bool> known_compare(const Graph& g, int id, i128 a_lo, i128 a_hi, 
   const Node& n = g.node(id);
   if (n.op != Op::kLt && n.op != Op::kLe) return std::nullopt;
   const int fa = g.node(n.operands[0]).fmt.f, fb = g.node(n.operands[1]).fmt.f;
-  const int top_vs_bottom = compare(a_hi, fa, b_lo, fb);  // a's largest vs b's smallest
-  const int bottom_vs_top = compare(a_lo, fa, b_hi, fb);
+  const int top_vs_bottom = compare_scaled(a_hi, fa, b_lo, fb);  // a's largest vs b's smallest
+  const int bottom_vs_top = compare_scaled(a_lo, fa, b_hi, fb);
   if (n.op == Op::kLt) {
     if (top_vs_bottom < 0) return true;
     if (bottom_vs_top >= 0) return false;
