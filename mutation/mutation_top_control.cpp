@@ -73,7 +73,9 @@ class ControlSites {
   }
 
   // A control output (the valid-marked ports: ap_done/idle/ready, *_ap_vld, ce/we) also high in
-  // the state before the one it reports, or while idle; ap_idle low as soon as ap_start rises.
+  // the state before the one it reports, or while idle. (Not ap_idle low as soon as ap_start
+  // rises: that is Vitis HLS's own ap_idle, ~ap_start in the idle state, legal ap_ctrl_hs, so no
+  // checker may flag it; a 2026-12-23 mutation run had it survive, as it must.)
   void outputs(std::size_t i, const Expr& r, const RootContext& c) {
     if (c.slot != Slot::kAssignRhs) return;
     const std::string who = vast::print(m_.items[i].lhs);
@@ -85,10 +87,7 @@ class ControlSites {
     if (!before.empty())
       edits_.add(i, c, 0, vast::binary(vast::paren(r), "||", vast::eq(vast::ref("state"), vast::ref(before))), k,
                  who + ":also_" + before, who + " also high in " + before + ", the state before " + own);
-    if (who == "ap_idle")
-      edits_.add(i, c, 0, vast::land(vast::paren(r), vast::unary("!", vast::ref("ap_start"))), k, who + ":low_at_start",
-                 "ap_idle low in the cycle ap_start rises (before the start is taken)");
-    else if (who != "ap_ready" && own != "S_IDLE" && before != "S_IDLE")
+    if (who != "ap_idle" && who != "ap_ready" && own != "S_IDLE" && before != "S_IDLE")
       edits_.add(i, c, 0, vast::binary(vast::paren(r), "||", vast::ref("ap_idle")), k, who + ":also_idle",
                  who + " also high while idle");
   }

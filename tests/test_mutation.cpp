@@ -279,7 +279,8 @@ TEST(Mutation, ProtocolKindsOnThePaperDesign) {
             "assign u_out_ce0 = (state == S_TAIL && word_out_valid && tw >= 5'd2 || state == S_WRITE) || state == S_TREE;");
   EXPECT_EQ(find(s, "mppi_accel.v:timing:u_out_we0:"), nullptr) << "we0 alone writes nothing";
   EXPECT_EQ(find(s, "mppi_accel.v:timing:x0_ce0:also_idle"), nullptr) << "the same as also_S_IDLE";
-  EXPECT_EQ(mutated(s, "mppi_accel.v:handshake:ap_idle:low_at_start"), "assign ap_idle = (state == S_IDLE) && !ap_start;");
+  EXPECT_EQ(find(s, "mppi_accel.v:handshake:ap_idle:low_at_start"), nullptr)
+      << "ap_idle low with ap_start is Vitis HLS's own ap_idle: legal ap_ctrl_hs, not a fault";
   EXPECT_EQ(mutated(s, "mppi_accel.v:handshake:if:ap_start=1'b1"), "S_IDLE: if (1'b1) begin");
   EXPECT_EQ(mutated(s, "mppi_accel.v:handshake:next:S_IDLE->ap_start?S_LOAD"),
             "default: state <= ap_start ? S_LOAD : S_IDLE;  // S_DONE: ap_done for one cycle");
