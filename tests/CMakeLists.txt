@@ -1,10 +1,15 @@
 include(GoogleTest)
 
+# Scratch directories for every test binary: removed when a test passes, kept when it fails.
+add_library(mppi_test_support STATIC common/scratch_dir.cpp)
+target_include_directories(mppi_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mppi_test_support PUBLIC GTest::gtest)
+
 # mppi_test(NAME SOURCES... LIBS ...): one GoogleTest executable, its cases registered with ctest.
 function(mppi_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} mppi_test_support GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE MPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -26,19 +26,15 @@
 #include "golden/track.hpp"
 #include "hls/kernel_params.hpp"
 #include "vectors/transaction_file.hpp"
+#include "tests/common/scratch_dir.hpp"
 
 namespace mppi {
 namespace {
 
 namespace fs = std::filesystem;
 
-// One directory per process: ctest runs every test case as its own process, in parallel.
-std::string temp_dir() {
-  const fs::path dir = fs::path(testing::TempDir()) / ("mppi_bad_input_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir.string();
-}
-std::string temp_path(const std::string& name) { return temp_dir() + "/" + name; }
+std::string temp_dir() { return testing_support::scratch_files_dir().string(); }
+std::string temp_path(const std::string& name) { return testing_support::scratch_file(name); }
 
 void write_raw(const std::string& path, const std::string& content) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);

@@ -14,18 +14,14 @@
 #include <vector>
 
 #include "mutation/mutation.hpp"
+#include "tests/common/scratch_dir.hpp"
 
 using namespace mppi::rtl;
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("mppi_test_mutation_" + std::to_string(getpid()) + "_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using mppi::testing_support::scratch_dir;
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
@@ -131,7 +127,7 @@ vast::Module datapath_tree() {
 }
 
 VerilogDesign small_design() {
-  const fs::path d = temp_dir("small");
+  const fs::path d = scratch_dir("small");
   write(d / "mppi_accel.v", vast::print(top_tree()));
   write(d / "weight.v", kDatapath);
   write(d / "mppi_accel_small_info.h", "struct mppi_accel_small_info {};\n");
@@ -217,7 +213,7 @@ TEST(Mutation, TopLevelRewrites) {
 }
 
 TEST(Mutation, RejectsADirectoryWithoutTheTopLevel) {
-  const fs::path d = temp_dir("empty");
+  const fs::path d = scratch_dir("empty");
   write(d / "weight.v", kDatapath);
   EXPECT_THROW(load_verilog_design(d), std::runtime_error);
 }
@@ -225,7 +221,7 @@ TEST(Mutation, RejectsADirectoryWithoutTheTopLevel) {
 TEST(Mutation, DatapathsNeedTheGeneratorsTrees) {
   // Without a tree a datapath module has no sites to find; with an info header but files the
   // generator did not write, attach_trees refuses.
-  const fs::path d = temp_dir("foreign");
+  const fs::path d = scratch_dir("foreign");
   write(d / "mppi_accel.v", vast::print(top_tree()));
   write(d / "weight.v", kDatapath);
   EXPECT_THROW(find_mutation_sites(load_verilog_design(d)), std::invalid_argument);
@@ -331,7 +327,7 @@ TEST(Mutation, DeterministicPerSeed) {
 TEST(Mutation, EachMutantChangesExactlyOneLine) {
   const VerilogDesign& d = paper_design();
   const MutantSelection sel = select_mutants(find_mutation_sites(d), 60, 1);
-  const fs::path out = temp_dir("one_line");
+  const fs::path out = scratch_dir("one_line");
   for (std::size_t i = 0; i < sel.mutants.size(); ++i) {
     const MutationSite& m = sel.mutants[i];
     const fs::path dir = out / mutant_id(i);

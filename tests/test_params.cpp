@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "golden/params.hpp"
+#include "tests/common/scratch_dir.hpp"
 
 using namespace mppi;
 
@@ -77,7 +78,7 @@ TEST(Params, ValidationRejectsOutOfRange) {
 }
 
 TEST(Params, FileErrorsNameFileAndLine) {
-  const std::string path = testing::TempDir() + "/params_bad.txt";
+  const std::string path = testing_support::scratch_file("params_bad.txt");
   {
     std::ofstream f(path);
     f << "# comment\nK = 256\n\nlambda = x\n";

@@ -24,6 +24,7 @@
 #include "apps/testbench/test_setup.hpp"
 #include "golden/noise.hpp"
 #include "vectors/transaction_file.hpp"
+#include "tests/common/scratch_dir.hpp"
 
 using namespace mppi;
 namespace fs = std::filesystem;
@@ -33,12 +34,7 @@ namespace {
 const std::string kVectors = std::string(MPPI_VECTORS_DIR) + "/transactions";
 const std::string kVectorsCi = std::string(MPPI_VECTORS_DIR) + "/transactions_ci";
 
-std::string temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("mppi_test_testbench_" + std::to_string(getpid()) + "_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
+using testing_support::scratch_dir;
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path);
@@ -56,7 +52,7 @@ tb::RegressionOptions options(const std::string& vectors, const std::string& out
 }
 
 TEST(Testbench, CiRegressionPasses) {
-  const std::string out = temp_dir("ci");
+  const std::string out = scratch_dir("ci");
   std::ostringstream log;
   const tb::RegressionSummary s = tb::run_regression(options(kVectorsCi, out), log);
   EXPECT_TRUE(s.pass) << log.str();
@@ -69,7 +65,7 @@ TEST(Testbench, CiRegressionPasses) {
 }
 
 TEST(Testbench, PaperRegressionSubsetPasses) {
-  const std::string out = temp_dir("paper");
+  const std::string out = scratch_dir("paper");
   tb::RegressionOptions o = options(kVectors, out);
   o.tests = "track1_start00,track3_start05,track5_start10";
   o.jobs = 2;
@@ -88,7 +84,7 @@ TEST(Testbench, PaperRegressionSubsetPasses) {
 // Random initial values (--x-initial unique) under five seeds: the same outputs and the same
 // cycles as the zero-initialised run, transaction by transaction.
 void check_x_seeds(const std::string& vectors, const std::string& tag) {
-  tb::RegressionOptions o = options(vectors, temp_dir("x_ref_" + tag));
+  tb::RegressionOptions o = options(vectors, scratch_dir("x_ref_" + tag));
   o.tests = "2";
   o.transactions = 5;
   std::ostringstream log;
@@ -96,7 +92,7 @@ void check_x_seeds(const std::string& vectors, const std::string& tag) {
   const std::string reference = slurp(o.out + "/transactions.csv");
   for (std::uint64_t seed : {1u, 7u, 42u, 1234u, 987654321u}) {
     o.x_seed = seed;
-    o.out = temp_dir("x_" + tag + std::to_string(seed));
+    o.out = scratch_dir("x_" + tag + std::to_string(seed));
     const tb::RegressionSummary s = tb::run_regression(o, log);
     EXPECT_TRUE(s.pass) << "seed " << seed << "\n" << log.str();
     EXPECT_EQ(slurp(o.out + "/transactions.csv"), reference) << "seed " << seed;
@@ -206,7 +202,7 @@ TEST(Testbench, ScoreboardReportsAWrongOutput) {
 
 // A watchdog below the design's latency: the transaction fails, named, instead of hanging.
 TEST(Testbench, WatchdogFailsATransactionThatTakesTooLong) {
-  tb::RegressionOptions o = options(kVectorsCi, temp_dir("watchdog"));
+  tb::RegressionOptions o = options(kVectorsCi, scratch_dir("watchdog"));
   o.tests = "1";
   o.transactions = 2;
   o.watchdog = 100;
@@ -220,7 +216,7 @@ TEST(Testbench, WatchdogFailsATransactionThatTakesTooLong) {
 // A trace window of one transaction: the file holds only that window, with the FSM phase and the
 // four stage signals named.
 TEST(Testbench, TraceWindowNamesTheStages) {
-  tb::RegressionOptions o = options(kVectorsCi, temp_dir("trace"));
+  tb::RegressionOptions o = options(kVectorsCi, scratch_dir("trace"));
   o.tests = "1";
   o.transactions = 2;
   o.start_mix = false;  // 4 reset cycles, back to back: the window below
@@ -256,7 +252,7 @@ TEST(Testbench, RandomTransactionsCloseTheCoverage) {
   ASSERT_EQ(a.file.transactions.size(), 40u);
   EXPECT_EQ(a.file.transactions[7].in.x0, b.file.transactions[7].in.x0);
   EXPECT_EQ(std::count(a.in_domain.begin(), a.in_domain.end(), true), 20);
-  tb::RegressionOptions o = options(kVectorsCi, temp_dir("random"));
+  tb::RegressionOptions o = options(kVectorsCi, scratch_dir("random"));
   o.tests = "none";
   o.random_tests = 6;
   o.random_params = p;
@@ -272,7 +268,7 @@ TEST(Testbench, RandomTransactionsCloseTheCoverage) {
 
 TEST(Testbench, BadSelectionsAreErrors) {
   std::ostringstream log;
-  tb::RegressionOptions o = options(kVectorsCi, temp_dir("bad"));
+  tb::RegressionOptions o = options(kVectorsCi, scratch_dir("bad"));
   o.tests = "track9_start00";
   EXPECT_THROW(tb::run_regression(o, log), std::invalid_argument);  // a usage error (exit 2), with a suggestion
   o.tests = "all";

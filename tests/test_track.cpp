@@ -18,18 +18,14 @@
 
 #include "golden/svg_plot.hpp"
 #include "golden/track.hpp"
+#include "tests/common/scratch_dir.hpp"
 
 namespace mppi {
 namespace {
 
 namespace fs = std::filesystem;
 
-// Unique per process, so concurrent runs of the suite (two build trees, ctest -j) never collide.
-std::string temp_path(const std::string& file) {
-  const std::string dir = testing::TempDir();
-  return dir + (dir.empty() || dir.back() == '/' ? "" : "/") + "mppi_test_track_" + std::to_string(::getpid()) + "_" +
-         file;
-}
+std::string temp_path(const std::string& file) { return testing_support::scratch_file(file); }
 std::string stem(const std::string& path) { return fs::path(path).stem().string(); }
 
 void write_raw(const std::string& path, const std::string& content) {
@@ -453,7 +449,7 @@ TEST(TrackCsv, LoadMissingFile) {
   }
   // A directory is not a track file either.
   try {
-    load_track(testing::TempDir());
+    load_track(testing_support::scratch_files_dir().string());
     ADD_FAILURE() << "no exception for a directory";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(":0: cannot open"), std::string::npos) << e.what();

@@ -39,6 +39,7 @@
 #include "uvm_lite/test.hpp"
 #include "uvm_lite/vitis_buses.hpp"
 #include "verilator/model_harness.hpp"
+#include "tests/common/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 namespace uvm = mppi::uvm;
@@ -252,12 +253,7 @@ Outcome run(const Options& o) {
   return out;
 }
 
-fs::path temp_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("mppi_uvm_lite_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using mppi::testing_support::scratch_dir;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
@@ -307,7 +303,7 @@ TEST(UvmLiteAdder, IntervalBackToBackAndWithGaps) {
 }
 
 TEST(UvmLiteAdder, CosimReportFilesAreCompleteAndAtomic) {
-  const fs::path dir = temp_dir("report");
+  const fs::path dir = scratch_dir("report");
   const Outcome out =
       run<Vtiny_adder_bug0>(Options(3).with_gaps({0, 0, 2}).with_report((dir / "cosim").string()));
   ASSERT_EQ(out.status, 0);
@@ -353,7 +349,7 @@ TEST(UvmLiteAdder, RandomInitialValuesDoNotChangeResults) {
 }
 
 TEST(UvmLiteAdder, TraceWindowHoldsOnlyTheRequestedCycles) {
-  const fs::path dir = temp_dir("trace");
+  const fs::path dir = scratch_dir("trace");
   const fs::path vcd = dir / "window.vcd";
   const Outcome out =
       run<Vtiny_adder_bug0>(Options(4).with_trace(20, 30, vcd.string()));
@@ -368,7 +364,7 @@ TEST(UvmLiteAdder, TraceWindowHoldsOnlyTheRequestedCycles) {
 }
 
 TEST(ModelHarness, ResetCyclesAndReopenedTraceWindows) {
-  const fs::path dir = temp_dir("harness");
+  const fs::path dir = scratch_dir("harness");
   vl::ModelHarness<Vtiny_adder_bug0> h;
   h.reset(3);
   EXPECT_EQ(h.cycle(), 3u);
@@ -398,7 +394,7 @@ TEST(UvmLiteAdder, WatchdogNamesTheTransactionAndTheHookGivesARerunWindow) {
   EXPECT_TRUE(out.timings.empty());
 
   // Replay with the trace window the hook reported: vectors replay identically.
-  const fs::path dir = temp_dir("watchdog");
+  const fs::path dir = scratch_dir("watchdog");
   const fs::path vcd = dir / "txn0.vcd";
   const Outcome again =
       run<Vtiny_adder_bug1>(Options(3).with_watchdog(50).with_trace(
@@ -596,7 +592,7 @@ TEST(UvmLiteSequence, VectorFileAndGenerator) {
   EXPECT_EQ(v.next()->id, 0u);
   EXPECT_EQ(v.next()->id, 1u);
   EXPECT_FALSE(v.next().has_value());
-  const fs::path dir = temp_dir("sequence");
+  const fs::path dir = scratch_dir("sequence");
   mppi::write_file_atomic((dir / "items.txt").string(), "3\n9\n");
   auto f = uvm::Sequence<AdderItem>::from_file((dir / "items.txt").string(),
                                                [](std::istream& in) -> std::optional<AdderItem> {

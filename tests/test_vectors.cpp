@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "vectors/transaction_file.hpp"
+#include "tests/common/scratch_dir.hpp"
 
 using namespace mppi;
 using namespace mppi::vectors;
@@ -39,7 +40,7 @@ TransactionFile sample_file(int count) {
   return f;
 }
 
-std::string path_of(const std::string& name) { return testing::TempDir() + "/" + name; }
+std::string path_of(const std::string& name) { return testing_support::scratch_file(name); }
 
 std::string read(const std::string& p) {
   std::ifstream in(p, std::ios::binary);
