@@ -56,6 +56,11 @@ TEST(LatencyModel, TheRunningMinimumWaitsOnlyBeyondEightLanes) {
   EXPECT_EQ(running_minimum_registers(16), 2);
   EXPECT_EQ(running_minimum_registers(17), 2);
   EXPECT_EQ(running_minimum_registers(64), 3);
+  // Which levels: the last cycle holds one level (and the compare with j_min), two per register before it.
+  EXPECT_TRUE(running_minimum_registered(4, 1));
+  EXPECT_FALSE(running_minimum_registered(4, 2));
+  EXPECT_FALSE(running_minimum_registered(2, 1));
+  for (int k = 1; k <= 4; ++k) EXPECT_EQ(running_minimum_registered(16, k), k == 1 || k == 3) << "level " << k;
   EXPECT_EQ(weighting_wait(8), 0);
   EXPECT_EQ(weighting_wait(16), 1);
   EXPECT_EQ(weighting_wait(64), 2);

@@ -35,7 +35,7 @@ Section running_minimum(const Layout& l) {
       next.push_back(ref(name));
     }
     level = std::move(next);
-    if ((levels - k) % 2 == 0) continue;  // a register after level k when an odd number follow
+    if (!running_minimum_registered(l.P, k)) continue;
     const std::string v = "cmin_" + std::to_string(k) + "_valid";
     std::vector<Stmt> shift = {assign(ref(v), ternary(ref("ap_rst"), bit(false), valid))};
     for (std::size_t i = 0; i < level.size(); ++i) {

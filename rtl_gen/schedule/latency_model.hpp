@@ -49,7 +49,13 @@ inline int running_minimum_levels(int P) {
   while ((1 << levels) < P) ++levels;
   return levels;
 }
-inline int running_minimum_registers(int P) { return running_minimum_levels(P) / 2; }
+// Level k (1..levels) is followed by a register when an odd number of levels follow it.
+inline bool running_minimum_registered(int P, int level) { return (running_minimum_levels(P) - level) % 2 == 1; }
+inline int running_minimum_registers(int P) {
+  int registers = 0;
+  for (int k = 1; k <= running_minimum_levels(P); ++k) registers += running_minimum_registered(P, k) ? 1 : 0;
+  return registers;
+}
 
 // The weighting reads j_min two cycles after the last cost write, so one register of the
 // running minimum is free; each further one makes the weighting wait a cycle.
