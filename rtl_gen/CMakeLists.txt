@@ -22,6 +22,7 @@ add_library(mppi_rtl_gen
   passes/split_multiplies.cpp
   passes/split_resizes.cpp
   passes/compare_by_difference.cpp
+  passes/fuse_add_subtract.cpp
   schedule/delay_model.cpp
   schedule/schedule.cpp
   schedule/schedule_dump.cpp

@@ -66,6 +66,11 @@ mppi_test(test_rtl_vast SOURCES test_rtl_vast.cpp LIBS mppi_rtl_gen)
 
 find_program(MPPI_VERILATOR_EXE verilator)
 find_program(MPPI_IVERILOG_EXE iverilog)
+# Hand-built graphs' emitted Verilog simulated by Icarus against the interpreter.
+if(MPPI_IVERILOG_EXE)
+  mppi_test(test_rtl_icarus SOURCES test_rtl_icarus.cpp LIBS mppi_rtl_gen)
+  target_compile_definitions(test_rtl_icarus PRIVATE MPPI_IVERILOG_EXE="${MPPI_IVERILOG_EXE}")
+endif()
 # mppi_rtl_lint(NAME TOP SOURCES...): lint with Verilator (-Wall) and Icarus (-Wall); any output
 # at all fails the test (run_clean.cmake).
 function(mppi_rtl_lint name top)

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <string>
@@ -58,7 +59,7 @@ struct Gen {
     const i128 lo = rtl::min_raw(f), hi = rtl::max_raw(f);
     const i128 pick[] = {lo, lo + 1, hi, hi - 1, 0, 1, f.is_signed ? -1 : 2};
     const auto i = std::uniform_int_distribution<int>(0, 9)(rng);
-    return i < 7 ? pick[i] : uniform_raw(f);
+    return i < 7 ? std::clamp(pick[i], lo, hi) : uniform_raw(f);  // clamped: a 1-bit format has no 2
   }
   uint32_t word() { return static_cast<uint32_t>(rng()); }
 };

@@ -282,7 +282,7 @@ TEST(Mutation, ProtocolKindsOnThePaperDesign) {
             "default: state <= ap_start ? S_LOAD : S_IDLE;  // S_DONE: ap_done for one cycle");
   EXPECT_EQ(mutated(s, "mppi_accel.v:reset:restart:jmin_any:dropped"), "if (state == S_LOAD) jmin_any <= jmin_any;");
   EXPECT_EQ(mutated(s, "mppi_accel.v:reset:reset:start_d:dropped"),
-            "always @(posedge ap_clk) start_d <= {start_d[94:1], roll_start};");
+            "always @(posedge ap_clk) start_d <= {start_d[91:1], roll_start};");
   EXPECT_EQ(mutated(s, "tail.v:reset:valid_d:reset:dropped"), "if (rst) valid_d <= valid_d;");
   EXPECT_EQ(find(s, "mppi_accel.v:reset:reset:sl_j:dropped"), nullptr) << "sl_j is cleared again at each start";
   EXPECT_NE(find(s, "mppi_accel.v:reset:restart:sl_j:dropped"), nullptr);

@@ -14,6 +14,7 @@
 #include "rtl_gen/ir/interpreter.hpp"
 #include "rtl_gen/ir/node_plan.hpp"
 #include "rtl_gen/passes/compare_by_difference.hpp"
+#include "rtl_gen/passes/fuse_add_subtract.hpp"
 #include "rtl_gen/passes/split_multiplies.hpp"
 #include "rtl_gen/passes/split_resizes.hpp"
 #include "rtl_gen/schedule/delay_model.hpp"
@@ -131,6 +132,39 @@ TEST(RtlPasses, CompareByDifferenceIsExact) {
 }
 
 
+
+// A select of a + b and a - b (either way round, through equal resizes or none) becomes one
+// add_sub, bit for bit the same; a pair something else reads, or of other operands, is kept.
+TEST(RtlPasses, FuseAddSubtractIsExact) {
+  rtl::Graph g;
+  const hls::Format fa = hls::ufix(20, 16), fb = hls::sfix(19, 12), fs = hls::sfix(22, 14), fc = hls::sfix(12, 4);
+  const int a = g.input("a", fa), b = g.input("b", fb), c = g.input("c", fc), d = g.input("d", fs);
+  const int cond = g.lt(c, g.constant(0, fc));
+  const auto wrap = [&](int x) { return g.resize(x, fs, hls::Round::kTrunc, hls::Overflow::kWrap); };
+  g.output("sum_first", g.select(cond, wrap(g.add(a, b)), wrap(g.sub(a, b))));
+  g.output("diff_first", g.select(g.lt(d, g.constant(0, fs)), g.sub(d, d), g.add(d, d)));
+  g.output("unsigned_mixed", g.select(cond, g.resize(g.sub(a, a), fs, hls::Round::kHalfUp, hls::Overflow::kSat),
+                                      g.resize(g.add(a, a), fs, hls::Round::kHalfUp, hls::Overflow::kSat)));
+  const int shared = g.add(d, b);
+  g.output("shared", g.select(cond, wrap(shared), wrap(g.sub(d, b))));
+  g.output("shared_sum", shared);                                        // read elsewhere: kept
+  g.output("others", g.select(cond, wrap(g.add(a, b)), wrap(g.sub(b, a))));  // not a pair: kept
+  g.output("unequal", g.select(cond, wrap(g.add(d, b)), g.resize(g.sub(d, b), fs, hls::Round::kTrunc, hls::Overflow::kSat)));
+  rtl::Graph h = g;
+  EXPECT_EQ(rtl::fuse_add_subtract(h).rewrites, 3u);
+  h.verify();
+  EXPECT_EQ(h.count(rtl::Op::kAddSub), 3u);
+  const rtl::DelayModel m;
+  const int fused = find_op(h, rtl::Op::kAddSub);
+  EXPECT_DOUBLE_EQ(rtl::own_delay_ns(h, fused, m), rtl::adder_ns(h.node(fused).fmt.w, m));
+  rtl::Interpreter ig(g), ih(h);
+  test_inputs::Gen gen;
+  for (int i = 0; i < 200000; ++i) {
+    const std::vector<i128> in = {gen.extreme(fa), gen.extreme(fb), gen.extreme(fc), gen.extreme(fs)};
+    ASSERT_EQ(ig.run(in), ih.run(in)) << "a = " << rtl::raw_string(in[0]) << ", b = " << rtl::raw_string(in[1])
+                                      << ", c = " << rtl::raw_string(in[2]) << ", d = " << rtl::raw_string(in[3]);
+  }
+}
 
 TEST(RtlSchedule, DatapathsAreValidAt10And5And4Ns) {
   const hls::KernelParams kp = paper();
@@ -287,8 +321,9 @@ TEST(RtlSchedule, SharedAddSubAndCompareAfterSelect) {
   const auto fin = [&](int id) { return s.finish_ns[static_cast<std::size_t>(id)]; };
   // The condition (a sign test, wiring) is ready at once: the select ends after the two chains.
   EXPECT_DOUBLE_EQ(fin(sel), extra + rtl::node_delay_ns(g, sel, m));
-  if (g.node(cmp).stage == g.node(sel).stage)
+  if (g.node(cmp).stage == g.node(sel).stage) {
     EXPECT_DOUBLE_EQ(fin(cmp), fin(sel) + m.compare_after_select_ns + rtl::node_delay_ns(g, cmp, m));
+  }
   // A select between two unrelated sums is one LUT after them.
   rtl::Graph h;
   const int x = h.input("x", f), y = h.input("y", f), z = h.input("z", f);

@@ -98,3 +98,22 @@ TEST(RtlValueRanges, ASaturationThatCannotHappenWrapsAndADecidedCompareIsAConsta
   EXPECT_EQ(g.node(g.node(g.outputs()[2]).operands[0]).op, rtl::Op::kConst);
   EXPECT_NE(g.node(g.node(g.outputs()[3]).operands[0]).op, rtl::Op::kConst);
 }
+
+// add_sub's range is that of a + b and of a - b together, or of one of them when the condition
+// is known: the ends are reached.
+TEST(RtlValueRanges, AnAddSubSpansTheSumAndTheDifference) {
+  rtl::Graph g;
+  const hls::Format f = hls::sfix(8, 2), u = hls::ufix(6, 4);
+  const int a = g.input("a", f), b = g.input("b", u), c = g.input("c", rtl::kBit);
+  const int both = g.add_sub(c, a, b);
+  const int sum = g.add_sub(g.constant(1, rtl::kBit), a, b), diff = g.add_sub(g.constant(0, rtl::kBit), a, b);
+  const std::vector<rtl::ValueRange> r = rtl::value_ranges(g);
+  const auto at = [&](int id) { return r[static_cast<std::size_t>(id)]; };
+  const i128 a_lo = -128 * 4, a_hi = 127 * 4, b_hi = 63;  // in the result's 2^-4 units
+  EXPECT_EQ(at(sum).lo, a_lo);
+  EXPECT_EQ(at(sum).hi, a_hi + b_hi);
+  EXPECT_EQ(at(diff).lo, a_lo - b_hi);
+  EXPECT_EQ(at(diff).hi, a_hi);
+  EXPECT_EQ(at(both).lo, a_lo - b_hi);
+  EXPECT_EQ(at(both).hi, a_hi + b_hi);
+}

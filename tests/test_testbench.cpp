@@ -73,9 +73,9 @@ TEST(Testbench, PaperRegressionSubsetPasses) {
   const tb::RegressionSummary s = tb::run_regression(o, log);
   EXPECT_TRUE(s.pass) << log.str();
   EXPECT_EQ(s.transactions, 60u);
-  // Every latency is the generated FSM's count (2292 at paper, from the design's info header).
+  // Every latency is the generated FSM's count (2289 at paper, from the design's info header).
   const long long cycles = vl::load_accel_model(vl::accel_plugin_path("paper"))->info().cycles;
-  EXPECT_EQ(cycles, 2292);
+  EXPECT_EQ(cycles, 2289);
   char row[64];
   std::snprintf(row, sizeof row, "|%10lld|%10.1f|%10lld|", cycles, static_cast<double>(cycles), cycles);
   EXPECT_NE(slurp(out + "/cosim.txt").find(row), std::string::npos) << row << "\n" << slurp(out + "/cosim.txt");

@@ -10,6 +10,7 @@
 #include "common/atomic_file.hpp"
 #include "rtl_gen/codegen/verilator_ports.hpp"
 #include "rtl_gen/passes/compare_by_difference.hpp"
+#include "rtl_gen/passes/fuse_add_subtract.hpp"
 #include "rtl_gen/passes/passes.hpp"
 #include "rtl_gen/passes/split_multiplies.hpp"
 #include "rtl_gen/passes/split_resizes.hpp"
@@ -54,6 +55,7 @@ DatapathBuild build_datapath(const std::string& name, const hls::KernelParams& k
   if (split.rewrites > 0) run_default_pipeline(b.graph);  // fold the constants' pieces, merge shared ones
   b.compares_by_difference = compare_by_difference(b.graph).rewrites;
   if (b.compares_by_difference > 0) run_default_pipeline(b.graph);  // one zero constant per format
+  b.fused_add_subtracts = fuse_add_subtract(b.graph).rewrites;
   // Every node must fit a stage even when its operand comes out of a slow register (a DSP's or a
   // shift register's): resizes slower than that are split.
   b.split_resizes =
@@ -92,6 +94,7 @@ void write_datapaths(const std::vector<EmittedDatapath>& all, const std::filesys
     d["split_multiplies"] = e.build.split_multiplies;
     d["split_resizes"] = e.build.split_resizes;
     d["compares_by_difference"] = e.build.compares_by_difference;
+    d["fused_add_subtracts"] = e.build.fused_add_subtracts;
     d["nodes"] = g.size();
     d["stages"] = s.stages;
     d["latency_cycles"] = s.latency;

@@ -24,6 +24,7 @@ struct DatapathBuild {
   std::size_t split_multiplies = 0;  // multiplies wider than one DSP, split into tiles
   std::size_t split_resizes = 0;     // rounding + saturating resizes too slow for one stage
   std::size_t compares_by_difference = 0;  // comparisons that became sign tests of a difference
+  std::size_t fused_add_subtracts = 0;     // selects of a + b and a - b that became one add_sub
   Graph graph;                       // scheduled
   Schedule schedule;
 };

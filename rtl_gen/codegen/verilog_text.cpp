@@ -46,6 +46,24 @@ Expr add_sub(const Graph& g, const Node& n, int k, const std::vector<Ref>& ops) 
   return vast::binary(t[0] ? *t[0] : zero, "-", *t[1]);
 }
 
+// cond ? a + b : a - b as one adder: a + (b ^ {k{~cond}}) + ~cond, a - b being a + ~b + 1.
+// Yosys maps it to one carry chain whose LUTs take the condition with the operand bits, where a
+// select between a sum and a difference maps to two chains and a multiplexer (rtl_gen/README.md).
+// The carry-in is a concatenation, which is self-determined: a cast would widen cond before ~.
+Expr add_sub_one_adder(const Graph& g, const Node& n, int k, const std::vector<Ref>& ops) {
+  std::optional<Expr> t[2];
+  for (std::size_t i = 1; i < 3; ++i) {
+    if (operand_demand(g, n.id, i, k) > 0) t[i - 1] = shifted(ops[i], k, n.fmt.f - g.node(n.operands[i]).fmt.f);
+  }
+  // b aligned entirely above the k bits computed: a + b and a - b agree on them.
+  if (!t[1]) return t[0] ? *t[0] : literal(0, k, false);
+  const Expr not_cond = vast::unary("~", ops[0].expr());
+  Expr b = vast::paren(vast::binary(*t[1], "^", vast::replicate(k, not_cond)));
+  Expr carry = k == 1 ? not_cond : vast::concat({literal(0, k - 1, false), not_cond});
+  Expr sum = t[0] ? vast::binary(*t[0], "+", std::move(b)) : std::move(b);
+  return vast::binary(std::move(sum), "+", std::move(carry));
+}
+
 // An exact comparison across formats: both sides aligned to the finer fraction count in one
 // width, signed when either is.
 Expr compare(const Graph& g, const Node& n, const std::vector<Ref>& ops) {
@@ -144,6 +162,7 @@ NodeCode node_code(const Graph& g, int id, int k, const std::vector<Ref>& ops, c
     case Op::kConst: return code(literal(n.value, k, n.fmt.is_signed && whole));
     case Op::kAdd:
     case Op::kSub: return code(add_sub(g, n, k, ops));
+    case Op::kAddSub: return code(add_sub_one_adder(g, n, k, ops));
     case Op::kMul: return code(product(n, k, ops));
     // Parenthesised: Yosys 0.23 reads "-24'(x)" as a cast of size -24.
     case Op::kNeg: return code(vast::unary("-", vast::paren(cast(ops[0], k))));

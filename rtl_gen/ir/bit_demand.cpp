@@ -20,6 +20,7 @@ int operand_demand(const Graph& g, int user, std::size_t operand_index, int user
   switch (u.op) {
     case Op::kAdd:
     case Op::kSub: return clamp_bits(k - (u.fmt.f - f.f), full);  // the operand is aligned left by that
+    case Op::kAddSub: return operand_index == 0 ? full : clamp_bits(k - (u.fmt.f - f.f), full);
     case Op::kMul:
     case Op::kNeg:
     case Op::kScalePow2:

@@ -97,6 +97,11 @@ Format sub_format(Format a, Format b) {
                                                 shifted(max_raw(a), sa) - shifted(min_raw(b), sb), f));
 }
 
+Format add_sub_format(Format a, Format b) {
+  const Format s = add_format(a, b), d = sub_format(a, b);  // one fraction count: both align to it
+  return checked_result("add_sub", format_for_range(std::min(min_raw(s), min_raw(d)), std::max(max_raw(s), max_raw(d)), s.f));
+}
+
 Format mul_format(Format a, Format b) {
   check_width("mul", a);
   check_width("mul", b);

@@ -27,6 +27,10 @@ Step make_step(const Graph& g, const Node& n) {
       s.sa = n.fmt.f - g.node(s.a).fmt.f;
       s.sb = n.fmt.f - g.node(s.b).fmt.f;
       break;
+    case Op::kAddSub:  // operands b and c are the addends
+      s.sa = n.fmt.f - g.node(s.b).fmt.f;
+      s.sb = n.fmt.f - g.node(s.c).fmt.f;
+      break;
     case Op::kLt:
     case Op::kLe:
       s.sa = g.node(s.a).fmt.f;
@@ -44,6 +48,7 @@ Step make_step(const Graph& g, const Node& n) {
     case Op::kConst: return s.value;
     case Op::kAdd: return shifted(x, s.sa) + shifted(y, s.sb);
     case Op::kSub: return shifted(x, s.sa) - shifted(y, s.sb);
+    case Op::kAddSub: return x != 0 ? shifted(y, s.sa) + shifted(z, s.sb) : shifted(y, s.sa) - shifted(z, s.sb);
     case Op::kMul: return x * y;
     case Op::kNeg: return -x;
     case Op::kResize: return hls::resize_raw(x, s.sa, s.out, s.round, s.overflow).raw;

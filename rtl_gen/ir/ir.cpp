@@ -35,6 +35,7 @@ const char* to_string(Op op) {
     case Op::kConst: return "const";
     case Op::kAdd: return "add";
     case Op::kSub: return "sub";
+    case Op::kAddSub: return "add_sub";
     case Op::kMul: return "mul";
     case Op::kNeg: return "neg";
     case Op::kResize: return "resize";
@@ -62,7 +63,8 @@ int operand_count(Op op) {
     case Op::kShl:
     case Op::kShr:
     case Op::kOutput: return 1;
-    case Op::kSelect: return 3;
+    case Op::kSelect:
+    case Op::kAddSub: return 3;
     default: return 2;
   }
 }
@@ -86,6 +88,9 @@ Format Graph::derive(const Node& n) const {
       return n.fmt;
     case Op::kAdd: return add_format(opnd(0), opnd(1));
     case Op::kSub: return sub_format(opnd(0), opnd(1));
+    case Op::kAddSub:
+      if (!same_format(opnd(0), kBit)) throw std::logic_error("add_sub: condition is " + opnd(0).str() + ", not u1.0");
+      return add_sub_format(opnd(1), opnd(2));
     case Op::kMul: return mul_format(opnd(0), opnd(1));
     case Op::kNeg: return neg_format(opnd(0));
     case Op::kResize:
@@ -170,6 +175,7 @@ Node make(Op op, std::vector<int> operands, int amount = 0) {
 
 int Graph::add(int a, int b) { return append(make(Op::kAdd, {a, b})); }
 int Graph::sub(int a, int b) { return append(make(Op::kSub, {a, b})); }
+int Graph::add_sub(int cond, int a, int b) { return append(make(Op::kAddSub, {cond, a, b})); }
 int Graph::mul(int a, int b) { return append(make(Op::kMul, {a, b})); }
 int Graph::neg(int a) { return append(make(Op::kNeg, {a})); }
 int Graph::resize(int a, Format out, Round r, Overflow o) {

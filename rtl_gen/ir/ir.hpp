@@ -36,6 +36,8 @@ enum class Op : uint8_t {
   kConst,      // attribute: raw value in fmt
   kAdd,        // a + b, exact
   kSub,        // a - b, exact
+  kAddSub,     // operands (cond, a, b): cond ? a + b : a - b, exact; one adder whose b is inverted
+               // by the condition (fuse_add_subtract), where a select of both would be two
   kMul,        // a * b, exact
   kNeg,        // -a, exact
   kResize,     // a rounded (Round) and range-limited (Overflow) into fmt: hls::resize_raw
@@ -89,6 +91,7 @@ Format format_for_range(i128 lo, i128 hi, int f);
 // kMaxWidth bits or the fraction counts are more than 63 apart (as hls add/sub).
 Format add_format(Format a, Format b);
 Format sub_format(Format a, Format b);
+Format add_sub_format(Format a, Format b);  // holds both a + b and a - b
 Format mul_format(Format a, Format b);
 Format neg_format(Format a);
 Format scale_pow2_format(Format a, int n);
@@ -105,6 +108,7 @@ class Graph {
   int constant(i128 raw, Format fmt);
   int add(int a, int b);
   int sub(int a, int b);
+  int add_sub(int cond, int a, int b);
   int mul(int a, int b);
   int neg(int a);
   int resize(int a, Format out, Round r, Overflow o);

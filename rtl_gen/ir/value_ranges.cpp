@@ -29,6 +29,19 @@ ValueRange corners(const Graph& g, const Node& n, const ValueRange& a, const Val
   return {lo, hi};
 }
 
+// add_sub's ends: those of a + b and of a - b that the condition's range allows.
+ValueRange add_sub_range(const Graph& g, const Node& n, const ValueRange& c, const ValueRange& a, const ValueRange& b) {
+  std::optional<ValueRange> r;
+  for (i128 cond : {c.lo, c.hi})
+    for (i128 x : {a.lo, a.hi})
+      for (i128 y : {b.lo, b.hi}) {
+        const std::array<i128, 3> v{cond, x, y};
+        const i128 e = evaluate_node(g, n.id, v);
+        r = r ? ValueRange{std::min(r->lo, e), std::max(r->hi, e)} : ValueRange{e, e};
+      }
+  return *r;
+}
+
 // Rounding and saturation are monotone, so is wrapping where nothing overflows.
 ValueRange resize_range(const Graph& g, const Node& n, const std::vector<ValueRange>& r) {
   if (n.overflow == Overflow::kWrap && resize_can_overflow(g, n.id, r)) return whole(n.fmt);
@@ -47,6 +60,7 @@ ValueRange range_of(const Graph& g, const Node& n, const std::vector<ValueRange>
     case Op::kMul:
     case Op::kMin:
     case Op::kMax: return corners(g, n, op(0), op(1));
+    case Op::kAddSub: return add_sub_range(g, n, op(0), op(1), op(2));
     case Op::kNeg: return {-op(0).hi, -op(0).lo};
     case Op::kResize: return resize_range(g, n, r);
     case Op::kScalePow2:

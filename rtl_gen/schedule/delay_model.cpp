@@ -109,6 +109,7 @@ double chaining_factor(Op op, const DelayModel::Chaining& c) {
   switch (op) {
     case Op::kAdd:
     case Op::kSub:
+    case Op::kAddSub:
     case Op::kNeg: return c.adder;
     case Op::kLt:
     case Op::kLe:
@@ -141,6 +142,7 @@ double own_delay_ns(const Graph& g, int id, const DelayModel& m, const std::vect
     case Op::kXor: return m.xor_ns;
     case Op::kAdd:
     case Op::kSub:
+    case Op::kAddSub:  // the condition enters the same LUT level as the operand bits
     case Op::kNeg: return adder_ns(built_width, m);
     case Op::kLt:
     case Op::kLe:

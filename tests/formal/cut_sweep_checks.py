@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """formal/cut_sweep.py can fail, both ways, on the rollout's divider floor max(cos(delta), 0)
-with an unsigned compare (rollout.v:signedness:rollout_divide_max_n361:unsigned):
+with an unsigned compare (rollout.v:signedness:rollout_divide_max_n278:unsigned):
 
 1. cut at the steering angle u + w before the module's clamp (the table's cut): proven, every
    value of the cut gives the original's wire;
@@ -19,7 +19,7 @@ import cut_sweep  # noqa: E402
 import equiv  # noqa: E402
 import fv  # noqa: E402
 
-SITE = 'rollout.v:signedness:rollout_divide_max_n361:unsigned'
+SITE = 'rollout.v:signedness:rollout_divide_max_n278:unsigned'
 
 
 def fail(msg):
@@ -33,7 +33,7 @@ def main():
     mod = fv.Design(rtl).datapaths['rollout']
     row = equiv.manifest_rows(mppi, rtl, [SITE], work)[SITE]
     table_cut = cut_sweep.cut_of(SITE, cut_sweep.read_table())
-    cases = [(table_cut, 'proven'), ('rollout_resize_n201', 'unproven (rollout_divide_max_n361 differs for'),
+    cases = [(table_cut, 'proven'), ('rollout_resize_n160', 'unproven (rollout_divide_max_n278 differs for'),
              ('rollout_u_steer_n5', 'unproven (structure:')]
     for cut, want in cases:
         r = cut_sweep.sweep_one(mod, row, cut, os.path.join(work, cut), 120)
