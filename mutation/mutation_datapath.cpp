@@ -122,6 +122,7 @@ class DatapathSites {
     if (n.op == "le") swap("<=", ">=", "a <= b -> a >= b");
     if (n.op == "min") swap("<", ">", "min -> max (compare reversed)");
     if (n.op == "max") swap("<", ">", "max -> min (compare reversed)");
+    if (n.op == "add_sub") add_sub(n, at);
     if (n.op == "const") return constant(n, at);
     if (n.op == "input") return;
     signedness(n, at);
@@ -129,6 +130,21 @@ class DatapathSites {
     saturation(n, at);
     clamp(n, at);
     pipeline(n, at);
+  }
+
+  // An adder-subtractor, a + (b ^ {k{~c}}) + {0, ~c}: fixed to one direction, or turned round
+  // (the faults the select of a + b and a - b had as its adder's and subtractor's operators).
+  void add_sub(const NodeWire& n, const std::string& at) {
+    const auto not_cond = [](const Expr& e) { return e.kind == ExprKind::kUnary && e.text == "~"; };
+    bool any = false;
+    visit(*n.expr, [&](const Expr& e) { any = any || not_cond(e); });
+    if (!any) return;  // b outside the bits computed: a + b and a - b agree there
+    const auto change = [&](const std::string& what, const std::string& how, const std::function<Expr(Expr)>& to) {
+      add(n, MutationKind::kOperator, n.name + ":" + what, how + at, rewritten(*n.expr, not_cond, to));
+    };
+    change("always_add", "add_sub -> a + b whatever the condition", [](Expr) { return vast::bit(false); });
+    change("always_sub", "add_sub -> a - b whatever the condition", [](Expr) { return vast::bit(true); });
+    change("inverted", "add_sub -> the condition inverted", [](Expr e) { return e.args[0]; });
   }
 
   // A compare of two signed wires made unsigned ({a} < {b}: a concatenation is unsigned).

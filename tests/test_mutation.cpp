@@ -291,6 +291,16 @@ TEST(Mutation, ProtocolKindsOnThePaperDesign) {
             "wire [31:0] cmin_1_0 = l1_cost_next < l0_cost_next ? l1_cost_next : l0_cost_next;");
   EXPECT_EQ(mutated(s, "rollout.v:signedness:rollout_lt_n22:unsigned"),
             "wire rollout_lt_n22 = {rollout_resize_n20} < {rollout_const_n18};  // stage 0, lt, u1.0");
+  // A CORDIC rotation (an add_sub): fixed to one direction, or turned round.
+  const std::string rotation = "wire [24:0] rollout_cordic_sincos_add_sub_n60 = rollout_cordic_sincos_resize_n51 + ";
+  const std::string rotation_end = ";  // stage 2, add_sub, s26.24, low 25 bits";
+  EXPECT_EQ(mutated(s, "rollout.v:operator:rollout_cordic_sincos_add_sub_n60:always_add"),
+            rotation + "(rollout_cordic_sincos_const_n54 ^ {25{1'b0}}) + {24'h0, 1'b0}" + rotation_end);
+  EXPECT_EQ(mutated(s, "rollout.v:operator:rollout_cordic_sincos_add_sub_n60:always_sub"),
+            rotation + "(rollout_cordic_sincos_const_n54 ^ {25{1'b1}}) + {24'h0, 1'b1}" + rotation_end);
+  EXPECT_EQ(mutated(s, "rollout.v:operator:rollout_cordic_sincos_add_sub_n60:inverted"),
+            rotation + "(rollout_cordic_sincos_const_n54 ^ {25{rollout_cordic_sincos_lt_n52}}) + {24'h0, rollout_cordic_sincos_lt_n52}" +
+                rotation_end);
   EXPECT_EQ(mutated(s, "mppi_accel.v:width:input:step_r:narrow"), "step_r <= step[30:0];");
   EXPECT_EQ(mutated(s, "mppi_accel.v:width:accumulator:S_all:narrow"),
             "if (state == S_TREE) S_all <= 21'(l0_S + l1_S + l2_S + l3_S);");
