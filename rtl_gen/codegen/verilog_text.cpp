@@ -30,12 +30,15 @@ Expr floor_shift(const Ref& x, int s, int width) {
   return vast::cast(width, vast::binary(x.expr(), op, vast::number(s)));
 }
 
+// Addend operand i of an exact sum, aligned to the result's fraction count in k bits; none when
+// it lies entirely above the k bits computed (it contributes nothing to them).
+std::optional<Expr> addend(const Graph& g, const Node& n, std::size_t i, int k, const std::vector<Ref>& ops) {
+  if (operand_demand(g, n.id, i, k) == 0) return std::nullopt;
+  return shifted(ops[i], k, n.fmt.f - g.node(n.operands[i]).fmt.f);
+}
+
 Expr add_sub(const Graph& g, const Node& n, int k, const std::vector<Ref>& ops) {
-  std::optional<Expr> t[2];
-  for (std::size_t i = 0; i < 2; ++i) {
-    if (operand_demand(g, n.id, i, k) > 0) t[i] = shifted(ops[i], k, n.fmt.f - g.node(n.operands[i]).fmt.f);
-  }
-  // An operand aligned entirely above the k bits computed contributes nothing to them.
+  const std::optional<Expr> t[2] = {addend(g, n, 0, k, ops), addend(g, n, 1, k, ops)};
   const Expr zero = literal(0, k, false);
   if (n.op == Op::kAdd) {
     if (!t[0] && !t[1]) return zero;
@@ -51,10 +54,7 @@ Expr add_sub(const Graph& g, const Node& n, int k, const std::vector<Ref>& ops) 
 // select between a sum and a difference maps to two chains and a multiplexer (rtl_gen/README.md).
 // The carry-in is a concatenation, which is self-determined: a cast would widen cond before ~.
 Expr add_sub_one_adder(const Graph& g, const Node& n, int k, const std::vector<Ref>& ops) {
-  std::optional<Expr> t[2];
-  for (std::size_t i = 1; i < 3; ++i) {
-    if (operand_demand(g, n.id, i, k) > 0) t[i - 1] = shifted(ops[i], k, n.fmt.f - g.node(n.operands[i]).fmt.f);
-  }
+  const std::optional<Expr> t[2] = {addend(g, n, 1, k, ops), addend(g, n, 2, k, ops)};
   // b aligned entirely above the k bits computed: a + b and a - b agree on them.
   if (!t[1]) return t[0] ? *t[0] : literal(0, k, false);
   const Expr not_cond = vast::unary("~", ops[0].expr());

@@ -14,32 +14,22 @@ namespace {
 ValueRange whole(Format f) { return {min_raw(f), max_raw(f)}; }
 
 // The node's op on its operands' interval ends: for ops monotone in each operand, the extremes
-// are among the corners (a single corner per end for add, sub, neg, min, max).
-ValueRange corners(const Graph& g, const Node& n, const ValueRange& a, const ValueRange& b) {
-  i128 lo = 0, hi = 0;
-  bool first = true;
-  for (i128 x : {a.lo, a.hi})
-    for (i128 y : {b.lo, b.hi}) {
-      const std::array<i128, 2> v{x, y};
-      const i128 r = evaluate_node(g, n.id, v);
-      lo = first ? r : std::min(lo, r);
-      hi = first ? r : std::max(hi, r);
-      first = false;
+// are among the corners (a single corner per end for add, sub, neg, min, max; add_sub is
+// monotone in a and b for either condition, and the condition's range picks the sum, the
+// difference or both).
+ValueRange corners(const Graph& g, const Node& n, const std::vector<ValueRange>& r) {
+  const std::size_t k = n.operands.size();
+  std::optional<ValueRange> out;
+  std::array<i128, 3> v{};
+  for (unsigned pick = 0; pick < (1u << k); ++pick) {  // bit i: operand i at its high end
+    for (std::size_t i = 0; i < k; ++i) {
+      const ValueRange& o = r[static_cast<std::size_t>(n.operands[i])];
+      v[i] = (pick >> i) & 1 ? o.hi : o.lo;
     }
-  return {lo, hi};
-}
-
-// add_sub's ends: those of a + b and of a - b that the condition's range allows.
-ValueRange add_sub_range(const Graph& g, const Node& n, const ValueRange& c, const ValueRange& a, const ValueRange& b) {
-  std::optional<ValueRange> r;
-  for (i128 cond : {c.lo, c.hi})
-    for (i128 x : {a.lo, a.hi})
-      for (i128 y : {b.lo, b.hi}) {
-        const std::array<i128, 3> v{cond, x, y};
-        const i128 e = evaluate_node(g, n.id, v);
-        r = r ? ValueRange{std::min(r->lo, e), std::max(r->hi, e)} : ValueRange{e, e};
-      }
-  return *r;
+    const i128 e = evaluate_node(g, n.id, std::span<const i128>(v.data(), k));
+    out = out ? ValueRange{std::min(out->lo, e), std::max(out->hi, e)} : ValueRange{e, e};
+  }
+  return *out;
 }
 
 // Rounding and saturation are monotone, so is wrapping where nothing overflows.
@@ -59,8 +49,8 @@ ValueRange range_of(const Graph& g, const Node& n, const std::vector<ValueRange>
     case Op::kSub:
     case Op::kMul:
     case Op::kMin:
-    case Op::kMax: return corners(g, n, op(0), op(1));
-    case Op::kAddSub: return add_sub_range(g, n, op(0), op(1), op(2));
+    case Op::kMax:
+    case Op::kAddSub: return corners(g, n, r);
     case Op::kNeg: return {-op(0).hi, -op(0).lo};
     case Op::kResize: return resize_range(g, n, r);
     case Op::kScalePow2:
