@@ -18,6 +18,7 @@
 #include "apps/csim/csim_controller.hpp"
 #include "apps/testbench/accel_environment.hpp"
 #include "apps/testbench/directed_transactions.hpp"
+#include "apps/testbench/mppi_coverage.hpp"
 #include "apps/testbench/noise_corners.hpp"
 #include "apps/testbench/random_transactions.hpp"
 #include "apps/testbench/regression.hpp"
@@ -198,6 +199,28 @@ TEST(Testbench, ScoreboardReportsAWrongOutput) {
   EXPECT_NE(text.find("rtl 0x"), std::string::npos) << text;  // both values in hex and real
   EXPECT_NE(text.find("cycle "), std::string::npos) << text;
   EXPECT_EQ(reports.exit_status(), 1);
+}
+
+// A saturation in a class the kernel's formats keep from saturating (noise, weight, internal) is an
+// illegal coverage bin, which AccelEnvironment::record reports as an error of the transaction:
+// the RTL's saturations there are equivalent to truncations (mutation/equivalent.tsv) only while
+// none acts.
+TEST(Testbench, ASaturationThatCannotHappenIsAnIllegalBin) {
+  Direct d;
+  const tb::AccelTransaction t = d.item(3, 0);
+  hls::KernelOutput csim;
+  const tb::AccelTransaction e = tb::expected_by_csim(t, &csim);
+  const tb::MppiCoverage cov(d.kp, d.model->info().G);
+  EXPECT_TRUE(cov.collector().illegal_of(cov.values(e, csim, {})).empty());
+  for (hls::SignalClass c : {hls::SignalClass::kNoise, hls::SignalClass::kWeight, hls::SignalClass::kInternal}) {
+    hls::KernelOutput hit = csim;
+    hit.saturation.count[static_cast<int>(c)] = 2;
+    EXPECT_EQ(cov.collector().illegal_of(cov.values(e, hit, {})),
+              std::vector<std::string>{std::string("saturation_") + hls::to_string(c) + ".some"});
+  }
+  hls::KernelOutput clamp = csim;  // a control saturation is a legal bin
+  clamp.saturation.count[static_cast<int>(hls::SignalClass::kControl)] = 1;
+  EXPECT_TRUE(cov.collector().illegal_of(cov.values(e, clamp, {})).empty());
 }
 
 // A watchdog below the design's latency: the transaction fails, named, instead of hanging.

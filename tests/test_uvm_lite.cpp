@@ -516,8 +516,38 @@ TEST(UvmLiteCoverage, BinsMayNotOverlapAndBoundsRead) {
   EXPECT_NE(cov.text().find("some [1, +inf): 1"), std::string::npos) << cov.text();
   EXPECT_EQ(cov.text().find("9223372036854775807"), std::string::npos);
   const auto j = nlohmann::json::parse(cov.json());
-  EXPECT_EQ(j["format_version"], 2);
+  EXPECT_EQ(j["format_version"], 3);
   EXPECT_TRUE(j["coverpoints"][0]["bins"][1]["hi"].is_null());
+}
+
+// SystemVerilog's illegal_bins: not coverage (a coverpoint of only illegal bins is 100%), a hit
+// fails goals_met, illegal_of names it before sampling, and format 3 JSON keeps the flag.
+TEST(UvmLiteCoverage, IllegalBinsAreErrorsNotCoverage) {
+  uvm::CoverageCollector cov("unit");
+  cov.coverpoint("level", {uvm::Bin::value("low", 0), uvm::Bin::value("high", 1), uvm::Bin::illegal_range("broken", 2, 9)});
+  cov.coverpoint("alarm", {uvm::Bin::illegal_range("some", 1, 5)});
+  EXPECT_THROW(cov.cross("level_x_alarm", {"level", "alarm"}), std::invalid_argument);
+  cov.sample({0, 0});
+  cov.sample({1, 0});
+  EXPECT_TRUE(cov.illegal_of({1, 0}).empty());
+  EXPECT_DOUBLE_EQ(cov.point("level").coverage(), 100.0);  // "broken" is no bin to cover
+  EXPECT_DOUBLE_EQ(cov.point("alarm").coverage(), 100.0);
+  EXPECT_TRUE(cov.goals_met());
+  EXPECT_EQ(cov.illegal_of({3, 2}), (std::vector<std::string>{"level.broken", "alarm.some"}));
+  EXPECT_EQ(cov.illegal_hits(), 0u);  // illegal_of does not sample
+  cov.sample({3, 0});
+  EXPECT_EQ(cov.illegal_hits(), 1u);
+  EXPECT_FALSE(cov.goals_met());
+  EXPECT_NE(cov.text().find("!! illegal broken [2, 9]: 1"), std::string::npos) << cov.text();
+  EXPECT_NE(cov.text().find("1 illegal bin hit(s)"), std::string::npos) << cov.text();
+  const uvm::CoverageCollector back = uvm::CoverageCollector::from_json(cov.json());
+  EXPECT_TRUE(back.point("level").bins[2].illegal);
+  EXPECT_EQ(back.illegal_hits(), 1u);
+  EXPECT_EQ(back.json(), cov.json());
+  uvm::CoverageCollector legal("unit");  // the same bins, "broken" legal: not mergeable
+  legal.coverpoint("level", {uvm::Bin::value("low", 0), uvm::Bin::value("high", 1), uvm::Bin::range("broken", 2, 9)});
+  legal.coverpoint("alarm", {uvm::Bin::illegal_range("some", 1, 5)});
+  EXPECT_THROW(legal.merge(cov), std::invalid_argument);
 }
 
 TEST(UvmLiteCoverage, MergeAddsHitsOfTheSameBins) {

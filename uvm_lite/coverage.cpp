@@ -1,5 +1,6 @@
 #include "uvm_lite/coverage.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -68,9 +69,19 @@ std::vector<Bin> uniform_bins(const std::string& prefix, std::int64_t lo, std::i
 }
 
 double Coverpoint::coverage() const {
-  std::size_t covered = 0;
-  for (const auto& b : bins) covered += b.hits >= options.at_least;
-  return percent(covered, bins.size());
+  std::size_t covered = 0, legal = 0;
+  for (const auto& b : bins) {
+    if (b.illegal) continue;
+    ++legal;
+    covered += b.hits >= options.at_least;
+  }
+  return percent(covered, legal);
+}
+
+std::uint64_t Coverpoint::illegal_hits() const {
+  std::uint64_t n = 0;
+  for (const auto& b : bins) n += b.illegal ? b.hits : 0;
+  return n;
 }
 
 double Cross::coverage() const {
@@ -101,6 +112,8 @@ void CoverageCollector::cross(std::string name, const std::vector<std::string>& 
     std::size_t i = 0;
     while (i < points_.size() && points_[i].name != p) ++i;
     if (i == points_.size()) throw std::invalid_argument("cross of unknown coverpoint " + p);
+    if (std::any_of(points_[i].bins.begin(), points_[i].bins.end(), [](const Bin& b) { return b.illegal; }))
+      throw std::invalid_argument("cross " + c.name + " of coverpoint " + p + ", which has illegal bins");
     c.of.push_back(i);
     combinations *= points_[i].bins.size();
   }
@@ -147,6 +160,16 @@ void CoverageCollector::sample(const std::vector<std::int64_t>& values) {
   }
 }
 
+std::vector<std::string> CoverageCollector::illegal_of(const std::vector<std::int64_t>& values) const {
+  if (values.size() != points_.size())
+    throw std::invalid_argument(name_ + ": illegal_of needs one value per coverpoint");
+  std::vector<std::string> hit;
+  for (std::size_t p = 0; p < points_.size(); ++p)
+    for (const Bin& b : points_[p].bins)
+      if (b.illegal && values[p] >= b.lo && values[p] <= b.hi) hit.push_back(points_[p].name + "." + b.name);
+  return hit;
+}
+
 const Coverpoint& CoverageCollector::point(const std::string& name) const {
   for (const auto& p : points_)
     if (p.name == name) return p;
@@ -168,6 +191,7 @@ double CoverageCollector::coverage() const {
 }
 
 bool CoverageCollector::goals_met() const {
+  if (illegal_hits() > 0) return false;
   for (const auto& p : points_)
     if (p.coverage() < p.options.goal) return false;
   for (const auto& c : crosses_)
@@ -175,16 +199,25 @@ bool CoverageCollector::goals_met() const {
   return true;
 }
 
+std::uint64_t CoverageCollector::illegal_hits() const {
+  std::uint64_t n = 0;
+  for (const auto& p : points_) n += p.illegal_hits();
+  return n;
+}
+
 std::string CoverageCollector::text() const {
   std::ostringstream s;
   s << "Coverage " << name_ << ": " << fmt_percent(coverage()) << " over " << samples_
-    << " samples, goals " << (goals_met() ? "met" : "NOT met") << "\n";
+    << " samples, goals " << (goals_met() ? "met" : "NOT met");
+  if (illegal_hits() > 0) s << ", " << illegal_hits() << " illegal bin hit(s)";
+  s << "\n";
   for (const auto& p : points_) {
     s << "  coverpoint " << p.name << ": " << fmt_percent(p.coverage()) << " (goal "
       << fmt_percent(p.options.goal) << ", at_least " << p.options.at_least << ")\n";
-    for (const auto& b : p.bins)
-      s << "    " << (b.hits >= p.options.at_least ? "   " : "-- ") << b.name << " " << b.bounds()
-        << ": " << b.hits << "\n";
+    for (const auto& b : p.bins) {
+      const char* mark = b.illegal ? (b.hits > 0 ? "!! illegal " : "   illegal ") : b.hits >= p.options.at_least ? "   " : "-- ";
+      s << "    " << mark << b.name << " " << b.bounds() << ": " << b.hits << "\n";
+    }
   }
   for (const auto& c : crosses_) {
     s << "  cross " << c.name << ": " << fmt_percent(c.coverage()) << " (goal "
@@ -202,12 +235,12 @@ std::string CoverageCollector::json() const {
     return v == std::numeric_limits<std::int64_t>::min() || v == std::numeric_limits<std::int64_t>::max() ? json(nullptr)
                                                                                                        : json(v);
   };
-  json j{{"format_version", 2}, {"name", name_}, {"samples", samples_}, {"coverage", coverage()},
+  json j{{"format_version", 3}, {"name", name_}, {"samples", samples_}, {"coverage", coverage()},
          {"goals_met", goals_met()}, {"coverpoints", json::array()}, {"crosses", json::array()}};
   for (const auto& p : points_) {
     json bins = json::array();
     for (const auto& b : p.bins)
-      bins.push_back({{"name", b.name}, {"lo", bound(b.lo)}, {"hi", bound(b.hi)}, {"hits", b.hits}});
+      bins.push_back({{"name", b.name}, {"lo", bound(b.lo)}, {"hi", bound(b.hi)}, {"hits", b.hits}, {"illegal", b.illegal}});
     j["coverpoints"].push_back({{"name", p.name}, {"coverage", p.coverage()},
                                 {"goal", p.options.goal}, {"at_least", p.options.at_least},
                                 {"bins", bins}});
@@ -235,16 +268,18 @@ std::string CoverageCollector::json() const {
 CoverageCollector CoverageCollector::from_json(const std::string& text) {
   using nlohmann::json;
   const json j = json::parse(text);
-  if (j.value("format_version", 0) != 2)
-    throw std::invalid_argument("coverage JSON: format_version " + std::to_string(j.value("format_version", 0)) +
-                                ", expected 2");
+  // Format 2 is format 3 without illegal bins.
+  const int version = j.value("format_version", 0);
+  if (version != 2 && version != 3)
+    throw std::invalid_argument("coverage JSON: format_version " + std::to_string(version) + ", expected 3 (or 2)");
   CoverageCollector c(j.at("name").get<std::string>());
   const auto bound = [](const json& v, std::int64_t unbounded) { return v.is_null() ? unbounded : v.get<std::int64_t>(); };
   for (const auto& p : j.at("coverpoints")) {
     std::vector<Bin> bins;
     for (const auto& b : p.at("bins"))
       bins.push_back({b.at("name").get<std::string>(), bound(b.at("lo"), std::numeric_limits<std::int64_t>::min()),
-                      bound(b.at("hi"), std::numeric_limits<std::int64_t>::max()), b.at("hits").get<std::uint64_t>()});
+                      bound(b.at("hi"), std::numeric_limits<std::int64_t>::max()), b.at("hits").get<std::uint64_t>(),
+                      b.value("illegal", false)});
     c.coverpoint(p.at("name").get<std::string>(), std::move(bins),
                  {p.at("at_least").get<std::uint64_t>(), p.at("goal").get<double>()});
   }
@@ -270,7 +305,8 @@ void CoverageCollector::merge(const CoverageCollector& o) {
     const Coverpoint &a = points_[p], &b = o.points_[p];
     if (a.name != b.name || a.bins.size() != b.bins.size()) differ("coverpoints " + a.name + " and " + b.name);
     for (std::size_t i = 0; i < a.bins.size(); ++i)
-      if (a.bins[i].name != b.bins[i].name || a.bins[i].lo != b.bins[i].lo || a.bins[i].hi != b.bins[i].hi)
+      if (a.bins[i].name != b.bins[i].name || a.bins[i].lo != b.bins[i].lo || a.bins[i].hi != b.bins[i].hi ||
+          a.bins[i].illegal != b.bins[i].illegal)
         differ("the bins of " + a.name + " (" + a.bins[i].name + " " + a.bins[i].bounds() + " vs " + b.bins[i].name +
                " " + b.bins[i].bounds() + ")");
   }

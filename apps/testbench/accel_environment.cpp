@@ -161,6 +161,8 @@ void AccelEnvironment::record(const FinishedTransaction& f) {
   r.timing = f.timing;
   r.completed = true;
   r.coverage = coverage_.values(f.actual, pending_.at(f.timing.id).csim, last_j_min_);
+  for (const std::string& bin : coverage_.collector().illegal_of(r.coverage))
+    reports_.error("coverage_illegal", "illegal coverage bin " + bin + " hit: the C simulation saturated a format that cannot saturate", f.timing.id);
   last_j_min_ = f.actual.j_min;
   r.rtl = f.actual.output_value();
   r.actual = f.actual.fields();

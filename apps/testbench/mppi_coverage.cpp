@@ -46,14 +46,18 @@ MppiCoverage::MppiCoverage(const hls::KernelParams& kp, int G) : kp_(kp), G_(G) 
   c.coverpoint("exp_clamp_hits", {uvm::Bin::value("none", 0), uvm::Bin::range("under_10pct", 1, K / 10),
                                   uvm::Bin::range("10_to_50pct", K / 10 + 1, K / 2),
                                   uvm::Bin::range("over_50pct", K / 2 + 1, K)});
-  // A class that can saturate needs both bins hit; one that cannot (noise, weight, internal) has
-  // only the "some" bin, an alarm that is no goal (0%): no goal here is met by "none" alone.
+  // A class that can saturate needs both bins hit (no goal here is met by "none" alone). In one
+  // that cannot (noise, weight, internal) a saturation is an illegal bin: the kernel's formats
+  // were chosen so that it never happens, and the RTL's saturations there are equivalent to
+  // truncations only while it does not (mutation/equivalent.tsv), so each transaction's hit is
+  // an error (AccelEnvironment::record).
+  constexpr auto kMax = std::numeric_limits<int64_t>::max();
   for (hls::SignalClass s : kSatClasses) {
     const std::string name = std::string("saturation_") + hls::to_string(s);
     if (saturates(s))
       c.coverpoint(name, {uvm::Bin::value("none", 0), uvm::Bin::at_least("some", 1)});
     else
-      c.coverpoint(name, {uvm::Bin::at_least("some", 1)}, {.at_least = 1, .goal = 0.0});
+      c.coverpoint(name, {uvm::Bin::illegal_range("some", 1, kMax)});
   }
   // Weight concentration: the normaliser sum_k exp(-(J_k - Jmin)/lambda), in [1, K], is the
   // number of trajectories that effectively carry the update.

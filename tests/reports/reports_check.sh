@@ -54,7 +54,7 @@ for run in ("pass", "fail"):
     for line in open(f"{work}/{run}/transactions.jsonl"):
         j = json.loads(line)
         check(j["format_version"] == 2 and "expected_hex" in j["outputs"]["u_out"], f"{run}: jsonl fields")
-    check(json.load(open(f"{work}/{run}/coverage.json"))["format_version"] == 2, "coverage.json format_version")
+    check(json.load(open(f"{work}/{run}/coverage.json"))["format_version"] == 3, "coverage.json format_version")
 fails = [c for c in ET.parse(f"{work}/fail/junit.xml").getroot().iter("testcase") if c.find("error") is not None or c.find("failure") is not None]
 check(fails, "fail: no failing test case")
 first = fails[0]
