@@ -30,6 +30,7 @@ ROOT = os.path.dirname(fv.HERE)
 # name -> what it checks (the table's text); the Verilog is in control_props.sv (tail_held: in
 # the tail's stub, fv.held_check).
 HELD = ('tail_held',)  # checked inside the tail's stub, on its data inputs
+DATA = ('data_checks',)  # the top's data checks: their cone holds the cost memories, so alone
 PROPERTIES = [
     ('vld_with_done', 'every *_ap_vld is high only with ap_done'),
     ('done_once', 'every accepted ap_start (ap_start while ap_idle) gets exactly one ap_done, kCycles later; '
@@ -40,6 +41,9 @@ PROPERTIES = [
     ('top_checks', 'the generated top\'s own checks (rtl_gen/ACCELERATOR.md, read with MPPI_TOP_CHECKS): while '
                    'ap_idle, no loop start in the start delay line, no loop counter active, no valid register or module '
                    'out_valid high; a loop restarted only when stopped, with its slot and step 0 then'),
+    ('data_checks', 'the generated top\'s data checks (read with MPPI_DATA_CHECKS): each weight module\'s cost at '
+                    'least j_min (signed) whenever its in_valid is high, for any datapath results (the premise '
+                    'j_ge_jmin of the weight module\'s signedness proof, formal/equiv.py)'),
     ('tail_held', 'the tail gets no new in_valid and unchanged data inputs from an in_valid until its out_valid '
                   '(the premise of the tail mutants\' proofs, formal/equiv.py)'),
 ]
@@ -79,9 +83,10 @@ def read_script(design, out, props):
     defines = ' '.join('-DPROP_%s' % p for p in props)
     r = ['read_verilog -formal -sv %s %s' % (defines, os.path.join(out, 'stub_%s.v' % n))
          for n in sorted(design.datapaths)]
-    # The top's own simulation checks are read only for top_checks (they assert, and a run of
-    # several properties together proves them too).
-    top = '-formal -DMPPI_TOP_CHECKS ' if 'top_checks' in props else ''
+    # The top's own simulation checks are read only for top_checks and data_checks (they assert,
+    # and a run of several properties together proves them too).
+    checks = [d for p, d in (('top_checks', '-DMPPI_TOP_CHECKS'), ('data_checks', '-DMPPI_DATA_CHECKS')) if p in props]
+    top = '-formal %s ' % ' '.join(checks) if checks else ''
     r += ['read_verilog %s-sv %s' % (top, os.path.join(design.dir, 'mppi_accel.v')),
           'read_verilog -formal -sv %s %s' % (defines, os.path.join(fv.HERE, 'control_props.sv')),
           'read_verilog -formal -sv %s' % os.path.join(out, 'control_top.sv'),
@@ -208,10 +213,10 @@ def main():
         for p in left:
             rows[p].update(result='unproven (not %d-inductive; BMC not run)' % a.induction)
     elif left:
-        # One BMC for all the rest (the held check apart: its cone is far larger); on a failure
-        # each alone, to name it.
-        light = [p for p in left if p not in HELD]
-        for grp in [g for g in (light, [p for p in left if p in HELD]) if g]:
+        # One BMC for all the rest (the data and held checks apart: their cones are far larger); on
+        # a failure each alone, to name it.
+        light = [p for p in left if p not in HELD + DATA]
+        for grp in [g for g in (light, [p for p in left if p in DATA], [p for p in left if p in HELD]) if g]:
             bmc_group(design, a.out, grp, depth, a, rows)
 
     cols = ['property', 'result', 'depth', 'seconds', 'note']

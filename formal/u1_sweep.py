@@ -4,8 +4,9 @@
     formal/u1_sweep.py --mppi build/apps/mppi --rtl build/rtl/accel_paper --out build/formal/u1_sweep
 
 The sites (SITES): the compares of neg2_ln (`noise.v:corner:noise_neg2_ln_*`: a normalising or
-iteration compare with its boundary moved) and the saturations of sqrt_digit
-(`noise.v:saturation:noise_sqrt_digit_*`). A mutant in a function changes the module only through
+iteration compare with its boundary moved), the saturations of neg2_ln's iterations
+(`noise.v:saturation:noise_neg2_ln_*`: x + x 2^-i saturated to below 2, taken only when at most
+1) and those of sqrt_digit (`noise.v:saturation:noise_sqrt_digit_*`). A mutant in a function changes the module only through
 that function's output, its probe (-2 ln U1 or R = sqrt(-2 ln U1)), and both are functions of m1
 alone (U1 = m1 / 2^24, m1 in [1, 2^24]). So two checks decide it:
 
@@ -41,9 +42,9 @@ import equiv  # noqa: E402
 import fv  # noqa: E402
 
 ROOT = os.path.dirname(fv.HERE)
-# The mutants this method decides (equiv.py sends them here): the compares of -2 ln U1 and the
-# saturations of the square root R = sqrt(-2 ln U1), both functions of m1 alone.
-SITES = ('noise.v:corner:noise_neg2_ln_*', 'noise.v:saturation:noise_sqrt_digit_*')
+# The mutants this method decides (equiv.py sends them here): the compares and saturations of
+# -2 ln U1 and the saturations of the square root R = sqrt(-2 ln U1), all functions of m1 alone.
+SITES = ('noise.v:corner:noise_neg2_ln_*', 'noise.v:saturation:noise_neg2_ln_*', 'noise.v:saturation:noise_sqrt_digit_*')
 # The function each probe is the output of: -2 ln U1 (neg2_ln) and R (sqrt_digit), as the
 # generator names their nodes.
 FUNCTIONS = ('neg2_ln', 'sqrt_digit')

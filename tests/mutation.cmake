@@ -1,5 +1,5 @@
 # Fault injection (mutation/mutation.hpp, ci/mutation.sh): the generator's own tests, and
-# Mutation.Smoke: four fixed mutants of different kinds, each built as a model plugin and
+# Mutation.Smoke: five fixed mutants of different kinds, each built as a model plugin and
 # killed by a short RTL regression (tests/mutation/smoke.sh).
 mppi_test(test_mutation SOURCES test_mutation.cpp LIBS mppi_mutation mppi_rtl_gen)
 target_compile_definitions(test_mutation PRIVATE MPPI_RTL_ACCEL_DIR="${MPPI_RTL_ACCEL_DIR}")
