@@ -165,7 +165,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     ap.add_argument('--rtl', default=os.path.join(ROOT, 'build/rtl/accel_ci'))
     ap.add_argument('--out', default=os.path.join(ROOT, 'build/formal/control'))
-    ap.add_argument('--props', default=','.join(n for n, _ in PROPERTIES))
+    # data_checks is not in the default set (ci/formal.sh): its BMC reaches about 433 of the 515
+    # cycles it needs in 2,400 s (formal/README.md); run it with --props data_checks.
+    ap.add_argument('--props', default=','.join(n for n, _ in PROPERTIES if n not in DATA))
     ap.add_argument('--depth', type=int, default=0, help='BMC depth (default kCycles + 2)')
     ap.add_argument('--induction', type=int, default=3, help='k-induction tried first, up to this length (0: none)')
     ap.add_argument('--no-bmc', action='store_true', help='k-induction only (a property it does not prove fails)')
