@@ -133,7 +133,7 @@ void CoverageCollector::sample(const std::vector<std::int64_t>& values) {
     Coverpoint& cp = points_[p];
     cp.last.clear();
     for (std::size_t b = 0; b < cp.bins.size(); ++b) {
-      if (values[p] >= cp.bins[b].lo && values[p] <= cp.bins[b].hi) {
+      if (cp.bins[b].contains(values[p])) {
         ++cp.bins[b].hits;
         cp.last.push_back(b);
       }
@@ -166,7 +166,7 @@ std::vector<std::string> CoverageCollector::illegal_of(const std::vector<std::in
   std::vector<std::string> hit;
   for (std::size_t p = 0; p < points_.size(); ++p)
     for (const Bin& b : points_[p].bins)
-      if (b.illegal && values[p] >= b.lo && values[p] <= b.hi) hit.push_back(points_[p].name + "." + b.name);
+      if (b.illegal && b.contains(values[p])) hit.push_back(points_[p].name + "." + b.name);
   return hit;
 }
 

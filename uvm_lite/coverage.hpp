@@ -28,6 +28,7 @@ struct Bin {
     return {std::move(name), lo, hi, 0, true};
   }
   std::string bounds() const;  // "[2, 8]", "[1, +inf)", "[5]"
+  bool contains(std::int64_t v) const { return v >= lo && v <= hi; }
 };
 // count bins of (nearly) equal width over [lo, hi], named prefix[a:b].
 std::vector<Bin> uniform_bins(const std::string& prefix, std::int64_t lo, std::int64_t hi,

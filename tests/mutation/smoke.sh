@@ -4,8 +4,8 @@
 # the larger cost in mppi_accel.v), each built (-O0, shallow trace: the fastest build) and run
 # through a short regression, which must fail on each. The loop's fault shows at no port: the
 # generated idle checks (Verilator --assert) must be what catches it; the minimum's, the check
-# that each weight module's cost is at least j_min, before any output is wrong. The ci design (K = 64, P = 2): its plugins build in a fraction of the paper
-# design's time.
+# that each weight module's cost is at least j_min, before any output is wrong. The ci design
+# (K = 64, P = 2): its plugins build in a fraction of the paper design's time.
 #   smoke.sh MPPI RTL_DIR BUILD_ACCEL_PLUGIN WORK_DIR VECTORS_DIR
 set -euo pipefail
 mppi=$1 rtl=$2 build=$3 work=$4 vectors=$5
